@@ -1,0 +1,27 @@
+# The pure library: no middleware, config files, logging, threads or clocks.
+add_library(uavsim_core
+  interval.cpp
+  ivec3.cpp
+  rng.cpp
+  config.cpp
+  state.cpp
+  scenario.cpp
+  sensing.cpp
+  velocity_estimator.cpp
+  avoidance.cpp
+  resolution.cpp
+  guidance.cpp
+  control.cpp
+  dynamics.cpp
+  agent_controller.cpp
+  run_tracker.cpp
+  simulator.cpp
+)
+target_include_directories(uavsim_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE uavsim_warnings)
+# Bit-identical results wherever the processes run: no FMA contraction and
+# no host-specific instruction sets (never -march=native here).
+target_compile_options(uavsim_core PRIVATE -ffp-contract=off)
+# Boost.Interval switches the FPU rounding mode; -frounding-math keeps the
+# compiler from moving floating-point operations across those switches.
+set_source_files_properties(interval.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)

@@ -1,0 +1,62 @@
+#include "core/config.hpp"
+
+namespace uavsim::core {
+
+std::vector<std::string> PresetNames() { return {"off", "point", "interval-paper", "interval"}; }
+
+std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
+  AlgorithmConfig c;  // the project defaults are the "interval" preset
+  if (name == "interval") return c;
+  if (name == "off") {
+    c.avoidance.mode = AvoidanceMode::kOff;
+    return c;
+  }
+  if (name == "point") {
+    c.avoidance.mode = AvoidanceMode::kPoint;
+    return c;
+  }
+  if (name == "interval-paper") {
+    // The paper's literal choices: two-sample difference, sup tau trigger,
+    // vector-space intersection that stops at the first empty one, Eq. 10 in
+    // interval arithmetic, OpenMAS's safety factor 1.2, no symmetry breaking.
+    c.estimator.mode = VelocityEstimatorMode::kPaperDifference;
+    c.avoidance.safety_factor = 1.2;
+    c.avoidance.intersection_space = IntersectionSpace::kVector;
+    c.avoidance.empty_policy = EmptyIntersectionPolicy::kStop;
+    c.avoidance.correction = CorrectionForm::kLiteral;
+    c.avoidance.head_on_fraction = 0.0;
+    return c;
+  }
+  return std::nullopt;
+}
+
+const char* ToString(VelocityEstimatorMode m) {
+  return m == VelocityEstimatorMode::kPaperDifference ? "paper-difference" : "set-membership";
+}
+const char* ToString(AvoidanceMode m) {
+  switch (m) {
+    case AvoidanceMode::kOff: return "off";
+    case AvoidanceMode::kPoint: return "point";
+    case AvoidanceMode::kInterval: return "interval";
+  }
+  return "?";
+}
+const char* ToString(ThreatTrigger t) {
+  switch (t) {
+    case ThreatTrigger::kSup: return "sup";
+    case ThreatTrigger::kMid: return "mid";
+    case ThreatTrigger::kInf: return "inf";
+  }
+  return "?";
+}
+const char* ToString(IntersectionSpace s) {
+  return s == IntersectionSpace::kVector ? "vector" : "angle";
+}
+const char* ToString(EmptyIntersectionPolicy p) {
+  return p == EmptyIntersectionPolicy::kStop ? "stop" : "skip";
+}
+const char* ToString(CorrectionForm c) {
+  return c == CorrectionForm::kLiteral ? "literal" : "conservative";
+}
+
+}  // namespace uavsim::core

@@ -1,0 +1,96 @@
+// Every tunable of the algorithm, with the defaults of the project's own
+// "interval" mode. Each open choice of the paper (ALGORITHM.md) is a named
+// option here; PresetConfig() gives the four modes the Monte-Carlo study
+// compares. Units are in the member names. Validation of ranges happens in
+// ValidateConfig (core/scenario.hpp) and in the YAML loader.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uavsim::core {
+
+// Table II of the paper.
+struct SensorConfig {
+  double range_m = 250.0;                  // sensor range (camera and range-finder)
+  double camera_sigma_rad = 5.208e-5;      // azimuth, elevation and angular width
+  double range_sigma_m = 0.5;              // range-finder (OpenMAS used 0.1)
+  double airspeed_sigma_mps = 0.5;         // own velocity measurement, per axis
+  double position_sigma_m = 0.5;           // own position measurement, per axis
+  double confidence_k = 3.0;               // interval = measurement +- k sigma
+};
+
+enum class VelocityEstimatorMode {
+  kPaperDifference,  // Eq. 3: ([S_k] - [S_{k-1}]) / dt
+  kSetMembership,    // window difference, inflated by the acceleration bound,
+                     // intersected with the propagated previous estimate
+};
+
+struct EstimatorConfig {
+  VelocityEstimatorMode mode = VelocityEstimatorMode::kSetMembership;
+  int window_samples = 4;               // m: difference over m steps (set-membership)
+  double rel_accel_bound_mps2 = 4.0;    // bound on the relative acceleration
+};
+
+enum class AvoidanceMode {
+  kOff,       // fly to way-points, ignore obstacles
+  kPoint,     // the same geometry on the midpoints (no intervals)
+  kInterval,  // interval vector sharing
+};
+
+enum class ThreatTrigger { kSup, kMid, kInf };               // tau >= 0 tested on
+enum class IntersectionSpace { kVector, kAngle };             // Algorithm 1 space
+enum class EmptyIntersectionPolicy { kStop, kSkip };          // paper: stop; OpenMAS: skip
+enum class CorrectionForm {
+  kLiteral,       // Eq. 10 evaluated in interval arithmetic as written
+  kConservative,  // direction from the midpoint miss vector, magnitude sup r_res
+};
+
+struct AvoidanceConfig {
+  AvoidanceMode mode = AvoidanceMode::kInterval;
+  ThreatTrigger trigger = ThreatTrigger::kSup;
+  // r_safe = r_a + s_f * r_b (Eq. 6); not given in the paper.
+  double safety_factor = 3.0;
+  IntersectionSpace intersection_space = IntersectionSpace::kAngle;
+  EmptyIntersectionPolicy empty_policy = EmptyIntersectionPolicy::kSkip;
+  CorrectionForm correction = CorrectionForm::kConservative;
+  // Head-on symmetry breaking: if |mid r_m| < head_on_fraction * sup r_safe the
+  // agent moves to its own right (rules of the air). 0 disables it.
+  double head_on_fraction = 0.5;
+  // Obstacles whose closest approach is further ahead than this are ignored
+  // (tau is unbounded when the relative velocity box contains zero).
+  double tau_horizon_s = 30.0;
+};
+
+// Eq. 17 and Table I (OpenMAS numbers).
+struct ControlConfig {
+  double kp = 0.3;
+  double kd = 10.0;
+  double max_roll_accel_radps2 = 0.05;
+  double max_pitch_accel_radps2 = 0.2;
+  double max_yaw_accel_radps2 = 0.2;
+  double max_rate_radps = 1.0471975511965976;  // pi/3
+  double max_pitch_rad = 1.0471975511965976;   // |pitch| limit (pi/3)
+};
+
+struct AlgorithmConfig {
+  SensorConfig sensor;
+  EstimatorConfig estimator;
+  AvoidanceConfig avoidance;
+  ControlConfig control;
+};
+
+// Names of the presets: "off", "point", "interval-paper", "interval".
+std::vector<std::string> PresetNames();
+// The preset's configuration, or nullopt for an unknown name.
+std::optional<AlgorithmConfig> PresetConfig(const std::string& name);
+
+const char* ToString(VelocityEstimatorMode m);
+const char* ToString(AvoidanceMode m);
+const char* ToString(ThreatTrigger t);
+const char* ToString(IntersectionSpace s);
+const char* ToString(EmptyIntersectionPolicy p);
+const char* ToString(CorrectionForm c);
+
+}  // namespace uavsim::core

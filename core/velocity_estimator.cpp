@@ -1,0 +1,43 @@
+#include "core/velocity_estimator.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace uavsim::core {
+
+VelocityEstimator::VelocityEstimator(const EstimatorConfig& config, double dt_s)
+    : config_(config), dt_s_(dt_s) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("VelocityEstimator: dt_s must be > 0");
+  if (config.window_samples < 1) throw std::invalid_argument("VelocityEstimator: window_samples must be >= 1");
+}
+
+std::optional<IVec3> VelocityEstimator::Update(const IVec3& s) {
+  history_.push_back(s);
+  if (config_.mode == VelocityEstimatorMode::kPaperDifference) {
+    while (history_.size() > 2) history_.pop_front();
+    if (history_.size() < 2) return std::nullopt;
+    last_ = (history_.back() - history_.front()) / Interval(dt_s_);
+    return last_;
+  }
+  const std::size_t window = static_cast<std::size_t>(config_.window_samples);
+  while (history_.size() > window + 1) history_.pop_front();
+  if (history_.size() < 2) return std::nullopt;
+  const double span = static_cast<double>(history_.size() - 1);
+  IVec3 mean = (history_.back() - history_.front()) / Interval(span * dt_s_);
+  // Positions advance with a velocity held over each step, so the window
+  // difference is the mean of the m held velocities; the newest one differs
+  // from that mean by at most a dt (m + 1) / 2.
+  const double a = config_.rel_accel_bound_mps2;
+  const Interval grow_mean = Interval::Around(0.0, a * dt_s_ * (span + 1.0) * 0.5);
+  IVec3 estimate{mean.x + grow_mean, mean.y + grow_mean, mean.z + grow_mean};
+  if (last_) {
+    const Interval grow = Interval::Around(0.0, a * dt_s_);
+    const IVec3 propagated{last_->x + grow, last_->y + grow, last_->z + grow};
+    const IVec3 both = Intersect(estimate, propagated);
+    if (!both.IsEmpty()) estimate = both;
+  }
+  last_ = estimate;
+  return last_;
+}
+
+}  // namespace uavsim::core

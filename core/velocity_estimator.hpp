@@ -1,0 +1,37 @@
+// Interval estimate of an obstacle's relative velocity [c] from successive
+// relative-position boxes [S_k] (paper Eq. 3, ALGORITHM.md §3).
+//
+// Paper mode: [c_k] = ([S_k] - [S_{k-1}]) / dt; no estimate on first sight.
+// Set-membership mode: [c_k] = ([S_k] - [S_{k-m}]) / (m dt), inflated by
+// a_max dt (m + 1) / 2 per axis (the newest velocity differs from the
+// window's mean velocity by at most that much if |relative acceleration| <=
+// a_max per axis), intersected with the previous estimate inflated by
+// a_max dt. If the intersection is empty (the bound was broken),
+// the window estimate is used alone. Until m samples exist it uses the
+// longest window available. Units: m, s, m/s.
+#pragma once
+
+#include <deque>
+#include <optional>
+
+#include "core/config.hpp"
+#include "core/ivec3.hpp"
+
+namespace uavsim::core {
+
+class VelocityEstimator {
+ public:
+  VelocityEstimator(const EstimatorConfig& config, double dt_s);
+
+  // Adds the position box of this step and returns the velocity box, or
+  // nullopt if there is none yet (first sight).
+  std::optional<IVec3> Update(const IVec3& relative_position_m);
+
+ private:
+  EstimatorConfig config_;
+  double dt_s_;
+  std::deque<IVec3> history_;
+  std::optional<IVec3> last_;
+};
+
+}  // namespace uavsim::core

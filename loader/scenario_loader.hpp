@@ -1,0 +1,32 @@
+// Strict YAML loading of scenarios into core::Scenario.
+//
+// Unknown keys, missing required keys, wrong types, non-finite numbers and
+// out-of-range values are errors. Each error names the file, line, column
+// and key path, e.g.
+//   config/scenarios/s2.yaml:12:5: agents[1].radius_m: must be > 0, got -2.5
+// The CLI prints ConfigError::what() and exits with code 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "core/scenario.hpp"
+
+namespace uavsim::loader {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Loads and validates a scenario file. Throws ConfigError.
+core::Scenario LoadScenarioFile(const std::string& path);
+// Same, from text; `source_name` is used in messages in place of a path.
+core::Scenario LoadScenarioText(const std::string& text, const std::string& source_name);
+
+// The effective configuration of a scenario as YAML text (all keys, defaults
+// filled in), which LoadScenarioText accepts again and which is recorded in
+// the run record.
+std::string ScenarioToYaml(const core::Scenario& scenario);
+
+}  // namespace uavsim::loader

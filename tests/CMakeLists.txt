@@ -1,0 +1,28 @@
+# Unit tests mirror the source tree; integration tests start real processes.
+include(GoogleTest)
+
+function(uavsim_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE uavsim_core GTest::gtest_main uavsim_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+uavsim_unit_test(core_interval_test unit/core/interval_test.cpp)
+uavsim_unit_test(core_ivec3_test unit/core/ivec3_test.cpp)
+uavsim_unit_test(core_rng_test unit/core/rng_test.cpp)
+uavsim_unit_test(core_sensing_test unit/core/sensing_test.cpp)
+uavsim_unit_test(core_velocity_estimator_test unit/core/velocity_estimator_test.cpp)
+uavsim_unit_test(core_avoidance_test unit/core/avoidance_test.cpp)
+uavsim_unit_test(core_resolution_test unit/core/resolution_test.cpp)
+uavsim_unit_test(core_guidance_control_test unit/core/guidance_control_test.cpp)
+uavsim_unit_test(core_run_tracker_test unit/core/run_tracker_test.cpp)
+uavsim_unit_test(core_simulator_test unit/core/simulator_test.cpp)
+
+uavsim_unit_test(loader_scenario_loader_test unit/loader/scenario_loader_test.cpp)
+target_link_libraries(loader_scenario_loader_test PRIVATE uavsim_loader)
+target_compile_definitions(loader_scenario_loader_test PRIVATE
+  UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(UAVSIM_BUILD_DDS)
+  add_subdirectory(integration)
+endif()
