@@ -22,6 +22,3 @@ target_link_libraries(uavsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE ua
 # Bit-identical results wherever the processes run: no FMA contraction and
 # no host-specific instruction sets (never -march=native here).
 target_compile_options(uavsim_core PRIVATE -ffp-contract=off)
-# Boost.Interval switches the FPU rounding mode; -frounding-math keeps the
-# compiler from moving floating-point operations across those switches.
-set_source_files_properties(interval.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)

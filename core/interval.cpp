@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -12,12 +14,108 @@ namespace uavsim::core {
 namespace {
 
 namespace bi = boost::numeric::interval_lib;
-// Directed rounding for + - * / sqrt, saved and restored around every
-// operation so that the rest of the program keeps round-to-nearest. The
-// core target is compiled with -frounding-math so the compiler keeps the
-// rounding-mode changes in order.
-using Boost = boost::numeric::interval<
-    double, bi::policies<bi::save_state<bi::rounded_arith_std<double>>, bi::checking_base<double>>>;
+
+// Outward rounding without touching the FPU mode. Each bound is computed in
+// round-to-nearest; error-free transformations (TwoSum, Dekker's product)
+// tell whether and in which direction it was rounded, and only then is it
+// moved one ulp outward. So exact results stay exact ([1,2] + [3,4] is
+// [4,6]) and inexact ones are enclosed. Switching the rounding mode around
+// every operation (rounded_arith_std) measured about ten times slower on
+// x86-64 and would affect arithmetic outside this file under -O2.
+constexpr double kBig = 1e290;    // beyond this the splits below may overflow
+constexpr double kTiny = 1e-290;  // below this products may lose bits to underflow
+
+inline double NextUp(double x) {
+  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  b = x > 0.0 ? b + 1 : b - 1;
+  std::memcpy(&x, &b, sizeof b);
+  return x;
+}
+inline double NextDown(double x) { return -NextUp(-x); }
+
+// Sign of (exact - rounded) for r = fl(x + y): -1, 0 or +1; 2 if unknown.
+inline int AddError(double x, double y, double r) {
+  if (!std::isfinite(r)) return std::isfinite(x) && std::isfinite(y) ? 2 : 0;
+  const double yv = r - x;
+  const double e = (x - (r - yv)) + (y - yv);  // TwoSum
+  return (e > 0.0) - (e < 0.0);
+}
+
+// Rounding error e = exact - r of r = fl(x * y), exactly (Dekker's product
+// with Veltkamp splits). Returns false if it cannot be told (overflow or
+// underflow range).
+inline bool MulErrorValue(double x, double y, double r, double& e) {
+  if (x == 0.0 || y == 0.0 || !std::isfinite(x) || !std::isfinite(y)) {
+    e = 0.0;
+    return true;
+  }
+  if (!std::isfinite(r) || std::fabs(x) > kBig || std::fabs(y) > kBig || std::fabs(r) < kTiny) return false;
+  auto split = [](double a, double& hi, double& lo) {
+    const double c = 134217729.0 * a;  // 2^27 + 1
+    hi = c - (c - a);
+    lo = a - hi;
+  };
+  double xh, xl, yh, yl;
+  split(x, xh, xl);
+  split(y, yh, yl);
+  e = ((xh * yh - r) + xh * yl + xl * yh) + xl * yl;
+  return true;
+}
+
+inline int Sign(double v) { return (v > 0.0) - (v < 0.0); }
+
+// Sign of (exact - rounded) for r = fl(x * y); 2 if it cannot be told.
+inline int MulError(double x, double y, double r) {
+  double e;
+  return MulErrorValue(x, y, r, e) ? Sign(e) : 2;
+}
+
+// Sign of (x / y - q) for q = fl(x / y): the remainder x - q y is exact
+// (x - p is exact by Sterbenz since p is close to x), its sign over y's.
+inline int DivError(double x, double y, double q) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return 0;
+  if (!std::isfinite(q) || q == 0.0) return x == 0.0 ? 0 : 2;
+  const double p = q * y;
+  double pe;
+  if (!MulErrorValue(q, y, p, pe)) return 2;
+  return Sign((x - p) - pe) * Sign(y);
+}
+
+// Sign of (sqrt(x) - r) for r = fl(sqrt(x)): the sign of x - r^2.
+inline int SqrtError(double x, double r) {
+  if (!std::isfinite(r) || r == 0.0) return 0;
+  const double p = r * r;
+  double pe;
+  if (!MulErrorValue(r, r, p, pe)) return 2;
+  return Sign((x - p) - pe);
+}
+
+inline double Lower(double r, int err) { return err == 0 || err == 1 ? r : NextDown(r); }
+inline double Upper(double r, int err) { return err == 0 || err == -1 ? r : NextUp(r); }
+
+struct OutwardUlp {
+  void init() {}
+  template <class U> double conv_down(const U& v) { return static_cast<double>(v); }
+  template <class U> double conv_up(const U& v) { return static_cast<double>(v); }
+  double add_down(double x, double y) { const double r = x + y; return Lower(r, AddError(x, y, r)); }
+  double add_up(double x, double y) { const double r = x + y; return Upper(r, AddError(x, y, r)); }
+  double sub_down(double x, double y) { return add_down(x, -y); }
+  double sub_up(double x, double y) { return add_up(x, -y); }
+  double mul_down(double x, double y) { const double r = x * y; return Lower(r, MulError(x, y, r)); }
+  double mul_up(double x, double y) { const double r = x * y; return Upper(r, MulError(x, y, r)); }
+  double div_down(double x, double y) { const double q = x / y; return Lower(q, DivError(x, y, q)); }
+  double div_up(double x, double y) { const double q = x / y; return Upper(q, DivError(x, y, q)); }
+  double median(double x, double y) { return (x + y) / 2; }
+  double sqrt_down(double x) { const double r = std::sqrt(x); return std::max(0.0, Lower(r, SqrtError(x, r))); }
+  double sqrt_up(double x) { const double r = std::sqrt(x); return Upper(r, SqrtError(x, r)); }
+  double int_down(double x) { return std::floor(x); }
+  double int_up(double x) { return std::ceil(x); }
+};
+
+using Boost = boost::numeric::interval<double, bi::policies<OutwardUlp, bi::checking_base<double>>>;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
@@ -39,6 +137,11 @@ Interval MakeUnchecked(double lo, double hi) {
 
 namespace {
 Interval FromBoost(const Boost& b) {
+  // Boost marks both 0 * inf (and inf - inf) and its own empty set with NaN
+  // bounds. Every call site rules out empty inputs, [0, 0] divisors and
+  // negative square roots first, so a NaN here always comes from an
+  // indeterminate form and must widen to the whole line, not become empty.
+  if (std::isnan(b.lower()) || std::isnan(b.upper())) return Interval::Entire();
   if (bi::checking_base<double>::is_empty(b.lower(), b.upper())) return Interval::Empty();
   return MakeUnchecked(b.lower(), b.upper());
 }
@@ -83,7 +186,11 @@ double Interval::Mid() const {
   if (std::isinf(lo_) && std::isinf(hi_)) return 0.0;
   if (std::isinf(lo_)) return -std::numeric_limits<double>::max();
   if (std::isinf(hi_)) return std::numeric_limits<double>::max();
-  return lo_ + 0.5 * (hi_ - lo_);
+  // hi - lo overflows for bounds of opposite sign near +-max; halving the
+  // bounds first cannot overflow (and is only used then, as it can underflow).
+  const double m = lo_ + 0.5 * (hi_ - lo_);
+  if (std::isfinite(m)) return m;
+  return 0.5 * lo_ + 0.5 * hi_;
 }
 
 double Interval::Mig() const {
@@ -217,8 +324,12 @@ Interval Atan2(const Interval& y, const Interval& x) {
   if (!x.IsBounded() || !y.IsBounded()) return full_wide;
   // For a box that avoids the origin and the cut, the extreme angles are
   // attained at its corners.
-  const double c[4] = {std::atan2(y.lo(), x.lo()), std::atan2(y.lo(), x.hi()),
-                       std::atan2(y.hi(), x.lo()), std::atan2(y.hi(), x.hi())};
+  // A bound of -0.0 is the real number 0, whose angle behind the origin is
+  // +pi; std::atan2(-0.0, x < 0) would give -pi and lose the true value.
+  const double ylo = y.lo() == 0.0 ? 0.0 : y.lo();
+  const double yhi = y.hi() == 0.0 ? 0.0 : y.hi();
+  const double c[4] = {std::atan2(ylo, x.lo()), std::atan2(ylo, x.hi()),
+                       std::atan2(yhi, x.lo()), std::atan2(yhi, x.hi())};
   const double lo = *std::min_element(c, c + 4);
   const double hi = *std::max_element(c, c + 4);
   return MakeUnchecked(Down(lo), Up(hi));

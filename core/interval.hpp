@@ -2,8 +2,9 @@
 //
 // An Interval is a closed set [lo, hi] of reals, possibly unbounded (lo = -inf
 // and/or hi = +inf), or the empty set. Arithmetic is carried out by
-// Boost.Interval with directed rounding, so for every x in X and y in Y the
-// exact x op y lies in X op Y. Transcendental functions are evaluated in
+// Boost.Interval with an outward rounding policy (each bound computed in
+// round-to-nearest, then moved one ulp outward), so for every x in X and y
+// in Y the exact x op y lies in X op Y. Transcendental functions are evaluated in
 // round-to-nearest and then widened outward by two ulps (glibc's sin, cos,
 // atan2 are accurate to well under one ulp), and clamped to their true range.
 //

@@ -10,7 +10,7 @@ PACKAGES=(
   # core and processes
   libeigen3-dev libboost-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev libsqlite3-dev
   # DDS
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools libssl-dev openssl
+  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools libssl-dev openssl
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # integration tests: processes, namespaces

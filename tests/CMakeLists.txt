@@ -17,6 +17,8 @@ uavsim_unit_test(core_resolution_test unit/core/resolution_test.cpp)
 uavsim_unit_test(core_guidance_control_test unit/core/guidance_control_test.cpp)
 uavsim_unit_test(core_run_tracker_test unit/core/run_tracker_test.cpp)
 uavsim_unit_test(core_simulator_test unit/core/simulator_test.cpp)
+target_link_libraries(core_simulator_test PRIVATE uavsim_loader)
+target_compile_definitions(core_simulator_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 uavsim_unit_test(loader_scenario_loader_test unit/loader/scenario_loader_test.cpp)
 target_link_libraries(loader_scenario_loader_test PRIVATE uavsim_loader)

@@ -1,0 +1,99 @@
+// uavsim: the command-line front end. Subcommands:
+//   run SCENARIO [--in-process] [--seed N]   run one scenario
+//   validate SCENARIO...                     check scenario files
+// Exit codes: 0 success, 1 run failure, 2 bad input or usage.
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/summary.hpp"
+#include "core/simulator.hpp"
+#include "loader/scenario_loader.hpp"
+#ifdef UAVSIM_WITH_DDS
+#include "cli/launch.hpp"
+#endif
+
+namespace {
+
+using namespace uavsim;
+
+int RunInProcessCommand(const std::string& path, std::optional<std::uint64_t> seed_opt) {
+  const core::Scenario scenario = loader::LoadScenarioFile(path);
+  const std::uint64_t seed = seed_opt.value_or(scenario.default_seed);
+  core::RunOptions options;
+  options.keep_states = false;
+  const core::RunResult result = core::RunInProcess(scenario, seed, options);
+  std::cout << cli::FormatOutcome(scenario, result.outcome);
+  return 0;
+}
+
+int ValidateCommand(const std::vector<std::string>& paths) {
+  int rc = 0;
+  for (const std::string& p : paths) {
+    try {
+      const core::Scenario s = loader::LoadScenarioFile(p);
+      std::cout << p << ": ok (" << s.name << ", " << s.agents.size() << " agents)\n";
+    } catch (const loader::ConfigError& e) {
+      std::cerr << e.what() << "\n";
+      rc = 2;
+    }
+  }
+  return rc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"uavsim: distributed multi-agent UAV simulator with interval collision avoidance"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(UAVSIM_VERSION) + " (" + UAVSIM_GIT_REVISION + ")");
+
+  CLI::App* run = app.add_subcommand("run", "Run one scenario (distributed processes by default)");
+  std::string run_path;
+  bool in_process = false;
+  std::optional<std::uint64_t> seed;
+  run->add_option("scenario", run_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  run->add_flag("--in-process", in_process, "Run every agent in this process (the reference simulator)");
+#ifdef UAVSIM_WITH_DDS
+  cli::RunDistributedArgs dds_args;
+  cli::AddRunDistributedOptions(*run, dds_args);
+#else
+  run->add_option("--seed", seed, "Run seed (default: the scenario's seed)");
+#endif
+
+  CLI::App* validate = app.add_subcommand("validate", "Check scenario files and report every error");
+  std::vector<std::string> validate_paths;
+  validate->add_option("scenarios", validate_paths, "Scenario YAML files")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*run) {
+#ifdef UAVSIM_WITH_DDS
+      if (!in_process) {
+        dds_args.scenario_path = run_path;
+        return cli::RunDistributed(dds_args);
+      }
+      seed = dds_args.seed;
+#endif
+      return RunInProcessCommand(run_path, seed);
+    }
+    if (*validate) return ValidateCommand(validate_paths);
+  } catch (const loader::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "uavsim: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

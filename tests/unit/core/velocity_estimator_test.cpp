@@ -1,0 +1,79 @@
+// Obstacle velocity estimation (Eq. 3): both modes enclose the true relative
+// velocity, and the set-membership estimate is narrower than the paper's.
+#include "core/velocity_estimator.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/rng.hpp"
+
+namespace uavsim::core {
+namespace {
+
+TEST(VelocityEstimator, PaperDifferenceIsEq3) {
+  EstimatorConfig c;
+  c.mode = VelocityEstimatorMode::kPaperDifference;
+  VelocityEstimator e(c, 0.25);
+  EXPECT_FALSE(e.Update(IVec3::Around({100, 0, 0}, 1.0)).has_value());  // first sight
+  const auto v = e.Update(IVec3::Around({91, 0, 0}, 1.0));
+  ASSERT_TRUE(v.has_value());
+  // ([90, 92] - [99, 101]) / 0.25 = [-44, -28]
+  EXPECT_DOUBLE_EQ(v->x.lo(), -44.0);
+  EXPECT_DOUBLE_EQ(v->x.hi(), -28.0);
+}
+
+// Boxes of +-1.5 m around noisy samples of a constant-velocity obstacle.
+struct Track {
+  Eigen::Vector3d p{200, 50, 0};
+  Eigen::Vector3d v{-30, 4, 0};
+};
+
+TEST(VelocityEstimator, BothModesEncloseTheTruthAndSetMembershipIsNarrower) {
+  for (auto mode : {VelocityEstimatorMode::kPaperDifference, VelocityEstimatorMode::kSetMembership}) {
+    EstimatorConfig c;
+    c.mode = mode;
+    VelocityEstimator e(c, 0.25);
+    Rng rng(11);
+    Track t;
+    double width_sum = 0;
+    int n = 0;
+    for (int k = 0; k < 40; ++k) {
+      Eigen::Vector3d meas = t.p;
+      for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
+      const auto est = e.Update(IVec3::Around(meas, 1.5));
+      if (est) {
+        EXPECT_TRUE(est->Contains(t.v)) << "mode " << ToString(mode) << " step " << k;
+        if (k >= 8) {  // steady state: the full window is available
+          width_sum += est->x.Width();
+          ++n;
+        }
+      }
+      t.p += t.v * 0.25;
+    }
+    const double mean_width = width_sum / n;
+    if (mode == VelocityEstimatorMode::kPaperDifference) {
+      EXPECT_NEAR(mean_width, 24.0, 1e-9);  // (3 + 3) / 0.25: the width warning of ALGORITHM.md §3
+    } else {
+      // Window m = 4: (3 + 3) / (4 * 0.25) = 6 m/s from the boxes, plus
+      // 2 * a dt (m + 1) / 2 = 5 m/s for a = 4 m/s^2; intersections only narrow it.
+      EXPECT_LE(mean_width, 11.0 + 1e-9);
+      EXPECT_LT(mean_width, 0.5 * 24.0);
+    }
+  }
+}
+
+TEST(VelocityEstimator, RecoversWhenTheAccelerationBoundIsBroken) {
+  EstimatorConfig c;
+  c.rel_accel_bound_mps2 = 0.1;
+  VelocityEstimator e(c, 0.25);
+  Eigen::Vector3d p(0, 0, 0);
+  for (int k = 0; k < 10; ++k, p.x() += 5.0) e.Update(IVec3::Around(p, 0.01));
+  // Sudden reversal far beyond the bound: the estimate must still exist.
+  std::optional<IVec3> est;
+  for (int k = 0; k < 10; ++k, p.x() -= 5.0) est = e.Update(IVec3::Around(p, 0.01));
+  ASSERT_TRUE(est.has_value());
+  EXPECT_FALSE(est->IsEmpty());
+  EXPECT_TRUE(est->x.Contains(-20.0));
+}
+
+}  // namespace
+}  // namespace uavsim::core
