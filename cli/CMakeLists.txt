@@ -1,4 +1,4 @@
-add_library(uavsim_cli_common STATIC summary.cpp)
+add_library(uavsim_cli_common STATIC summary.cpp montecarlo_table.cpp)
 target_link_libraries(uavsim_cli_common PUBLIC uavsim_core PRIVATE uavsim_warnings)
 
 if(UAVSIM_BUILD_DDS)
@@ -6,8 +6,8 @@ if(UAVSIM_BUILD_DDS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists_launch.cmake)
 endif()
 
-add_executable(uavsim main.cpp)
-target_link_libraries(uavsim PRIVATE uavsim_cli_common uavsim_core uavsim_loader CLI11::CLI11 uavsim_warnings)
+add_executable(uavsim main.cpp montecarlo_command.cpp)
+target_link_libraries(uavsim PRIVATE uavsim_cli_common uavsim_core uavsim_loader CLI11::CLI11 Threads::Threads uavsim_warnings)
 target_compile_definitions(uavsim PRIVATE UAVSIM_VERSION="${PROJECT_VERSION}"
   UAVSIM_GIT_REVISION="${UAVSIM_GIT_REVISION}")
 if(UAVSIM_BUILD_DDS)

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/montecarlo_command.hpp"
 #include "cli/summary.hpp"
 #include "core/simulator.hpp"
 #include "loader/scenario_loader.hpp"
@@ -21,11 +22,12 @@ namespace {
 
 using namespace uavsim;
 
-int RunInProcessCommand(const std::string& path, std::optional<std::uint64_t> seed_opt) {
+int RunInProcessCommand(const std::string& path, std::optional<std::uint64_t> seed_opt, bool perturb) {
   const core::Scenario scenario = loader::LoadScenarioFile(path);
   const std::uint64_t seed = seed_opt.value_or(scenario.default_seed);
   core::RunOptions options;
   options.keep_states = false;
+  options.perturb = perturb;
   const core::RunResult result = core::RunInProcess(scenario, seed, options);
   std::cout << cli::FormatOutcome(scenario, result.outcome);
   return 0;
@@ -58,12 +60,17 @@ int main(int argc, char** argv) {
   std::optional<std::uint64_t> seed;
   run->add_option("scenario", run_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
   run->add_flag("--in-process", in_process, "Run every agent in this process (the reference simulator)");
+  bool perturb = false;
+  run->add_flag("--perturb", perturb,
+                "Perturb the initial states from the seed, as Monte-Carlo run 'seed' does (in-process only)");
 #ifdef UAVSIM_WITH_DDS
   cli::RunDistributedArgs dds_args;
   cli::AddRunDistributedOptions(*run, dds_args);
 #else
   run->add_option("--seed", seed, "Run seed (default: the scenario's seed)");
 #endif
+
+  const std::function<int()> montecarlo = cli::AddMonteCarloCommand(app);
 
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files and report every error");
   std::vector<std::string> validate_paths;
@@ -85,9 +92,10 @@ int main(int argc, char** argv) {
       }
       seed = dds_args.seed;
 #endif
-      return RunInProcessCommand(run_path, seed);
+      return RunInProcessCommand(run_path, seed, perturb);
     }
     if (*validate) return ValidateCommand(validate_paths);
+    if (const int rc = montecarlo(); rc >= 0) return rc;
   } catch (const loader::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return 2;

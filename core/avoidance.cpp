@@ -56,30 +56,47 @@ AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& 
   if (tau_geom.IsEmpty()) return r;
 
   r.miss_m = s + c * tau_geom;
-  r.r_res_m = r.r_safe_m - Norm(r.miss_m);
-  r.conflict = r.threat && r.r_res_m.hi() > 0.0;
-  if (!r.conflict) return r;
-
   const IVec3 vb = va + c;
   const Interval share = Norm(vb) / (Norm(va) + Norm(vb));
-  const Eigen::Vector3d miss_mid = r.miss_m.Mid();
-  const bool head_on = miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi();
 
-  if (config.correction == CorrectionForm::kLiteral && !point && !head_on) {
-    // Eq. 10 as written, in interval arithmetic.
-    r.correction_m = (share * r.r_res_m) * (-Unit(r.miss_m));
-  } else {
+  if (config.correction == CorrectionForm::kConservative && !point) {
+    // |r_m| = |S x c| / |c| has each box once per factor, so its enclosure is
+    // far tighter than |S + c tau| (where c appears twice and tau is wide).
+    const Interval miss_norm = Norm(Cross(s, c)) / Norm(c);
+    r.r_res_m = r.r_safe_m - miss_norm;
+    // The direction and the time come from the midpoint geometry; the
+    // magnitude is the largest correction any member of the boxes may need.
+    const Eigen::Vector3d sm = s.Mid(), cm = c.Mid();
+    const double tau_mid = std::min(horizon, -sm.dot(cm) / cm.squaredNorm());
+    r.conflict = r.threat && r.r_res_m.hi() > 0.0 && tau_mid > 0.0;
+    if (!r.conflict) return r;
+    const Eigen::Vector3d miss_mid = sm + cm * tau_mid;
     Eigen::Vector3d away;
-    if (head_on) {
+    if (miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi()) {
       away = RightOf(va.Mid());
       r.head_on = true;
     } else {
       away = -miss_mid.normalized();
     }
-    // Point mode: r_res is a point. Interval mode: the largest correction any
-    // member of the boxes may need, so the worst case clears r_safe.
-    const double magnitude = share.Mid() * r.r_res_m.hi();
-    r.correction_m = IVec3(magnitude * away);
+    r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * away);
+    r.avoidance_m = va * Interval(tau_mid) + r.correction_m;  // Eq. 11 at the midpoint tau
+    return r;
+  }
+
+  r.r_res_m = r.r_safe_m - Norm(r.miss_m);
+  r.conflict = r.threat && r.r_res_m.hi() > 0.0;
+  if (!r.conflict) return r;
+  const Eigen::Vector3d miss_mid = r.miss_m.Mid();
+  const bool head_on = miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi();
+  if (head_on) {
+    r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * RightOf(va.Mid()));
+    r.head_on = true;
+  } else if (point) {
+    // Eq. 10 on points.
+    r.correction_m = IVec3(share.Mid() * r.r_res_m.Mid() * (-miss_mid.normalized()));
+  } else {
+    // Eq. 10 as written, in interval arithmetic.
+    r.correction_m = (share * r.r_res_m) * (-Unit(r.miss_m));
   }
   r.avoidance_m = va * tau_geom + r.correction_m;  // Eq. 11
   return r;

@@ -29,8 +29,8 @@ enum class VelocityEstimatorMode {
 
 struct EstimatorConfig {
   VelocityEstimatorMode mode = VelocityEstimatorMode::kSetMembership;
-  int window_samples = 4;               // m: difference over m steps (set-membership)
-  double rel_accel_bound_mps2 = 4.0;    // bound on the relative acceleration
+  int window_samples = 8;               // m: difference over m steps (set-membership)
+  double rel_accel_bound_mps2 = 1.0;    // bound on the relative acceleration, per axis
 };
 
 enum class AvoidanceMode {
@@ -51,7 +51,7 @@ struct AvoidanceConfig {
   AvoidanceMode mode = AvoidanceMode::kInterval;
   ThreatTrigger trigger = ThreatTrigger::kSup;
   // r_safe = r_a + s_f * r_b (Eq. 6); not given in the paper.
-  double safety_factor = 3.0;
+  double safety_factor = 2.0;
   IntersectionSpace intersection_space = IntersectionSpace::kAngle;
   EmptyIntersectionPolicy empty_policy = EmptyIntersectionPolicy::kSkip;
   CorrectionForm correction = CorrectionForm::kConservative;

@@ -52,7 +52,12 @@ inline bool MulErrorValue(double x, double y, double r, double& e) {
     e = 0.0;
     return true;
   }
-  if (!std::isfinite(r) || std::fabs(x) > kBig || std::fabs(y) > kBig || std::fabs(r) < kTiny) return false;
+  // |r| <= kBig as well: near DBL_MAX the partial product xh * yh can round
+  // to inf, making e NaN, whose Sign() of 0 would claim an exact product.
+  if (!std::isfinite(r) || std::fabs(x) > kBig || std::fabs(y) > kBig || std::fabs(r) > kBig ||
+      std::fabs(r) < kTiny) {
+    return false;
+  }
   auto split = [](double a, double& hi, double& lo) {
     const double c = 134217729.0 * a;  // 2^27 + 1
     hi = c - (c - a);

@@ -107,22 +107,26 @@ RunResult RunInProcess(const Scenario& scenario, std::uint64_t seed, const RunOp
     if (on_step) on_step(rec);
     if (options.keep_states) result.steps.push_back(std::move(rec));
   };
-  emit(StepRecord{0, lockstep.states(), {}});
+  emit(StepRecord{0, lockstep.states(), {}, std::vector<double>(scenario.agents.size(), 0.0)});
 
   std::vector<AgentState> next;
   std::vector<Decision> decisions(scenario.agents.size());
+  std::vector<double> compute_us(scenario.agents.size(), 0.0);
   while (!lockstep.finished()) {
     next.clear();
+    std::fill(compute_us.begin(), compute_us.end(), 0.0);
     const std::vector<std::uint32_t> active = lockstep.Active();
     for (std::uint32_t id : active) {
+      const double t0 = options.now_us ? options.now_us() : 0.0;
       StepOutput out = controllers[id].Step(lockstep.states()[id], ObservationsFor(scenario, lockstep.states(), id));
+      if (options.now_us) compute_us[id] = options.now_us() - t0;
       next.push_back(out.next);
       if (options.keep_decisions) decisions[id] = std::move(out.decision);
     }
     std::vector<Event> events = lockstep.Complete(next);
     result.events.insert(result.events.end(), events.begin(), events.end());
     if (options.keep_states || on_step) {
-      StepRecord rec{lockstep.step(), lockstep.states(), {}};
+      StepRecord rec{lockstep.step(), lockstep.states(), {}, compute_us};
       if (options.keep_decisions) rec.decisions = decisions;
       emit(std::move(rec));
     }

@@ -18,12 +18,16 @@ struct RunOptions {
   bool keep_states = true;     // keep per-step states in the result
   bool keep_decisions = false; // keep per-step decisions in the result
   bool perturb = false;        // apply the scenario's Monte-Carlo perturbation
+  // Optional clock injected by the caller (core reads no clock itself): if
+  // set, each agent step is timed with it and StepRecord::compute_us filled.
+  std::function<double()> now_us;
 };
 
 struct StepRecord {
   std::uint64_t step = 0;
   std::vector<AgentState> states;     // every agent, id order
   std::vector<Decision> decisions;    // per agent (empty if not kept / inactive)
+  std::vector<double> compute_us;     // per agent time of the step k-1 -> k (0 if inactive or untimed)
 };
 
 struct RunResult {

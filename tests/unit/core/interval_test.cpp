@@ -270,6 +270,64 @@ TEST(IntervalProperty, UnboundedNeverNaN) {
   EXPECT_GE(n, 10000);
 }
 
+// The bounds of + - * / sqrt on points, against the hardware's directed
+// rounding (volatile operands keep the operations inside the mode switch).
+double Directed(int mode, double x, double y, char op) {
+  volatile double vx = x, vy = y, out = 0.0;
+  std::fesetround(mode);
+  switch (op) {
+    case '+': out = vx + vy; break;
+    case '-': out = vx - vy; break;
+    case '*': out = vx * vy; break;
+    case '/': out = vx / vy; break;
+    default: out = std::sqrt(vx); break;
+  }
+  std::fesetround(FE_TONEAREST);
+  return out;
+}
+
+// Over the whole double range (subnormal to overflow, exact and cancelling
+// cases) every bound is sound and at most one ulp looser than directed
+// rounding; in the ordinary range (|v| in 2^[-400, 400]) it is identical.
+TEST(IntervalProperty, BoundsMatchDirectedRounding) {
+  Gen g(15);
+  int n = 0, identical = 0, ordinary = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const bool full = Pick(g, 2) == 0;
+    auto draw = [&]() {
+      const double m = Pick(g, 4) == 0 ? Pick(g, 64) : U(g, 1, 2);
+      const double v = std::ldexp(m, full ? Pick(g, 2092) - 1074 : Pick(g, 800) - 400);  // finite
+      return Pick(g, 2) ? -v : v;
+    };
+    const double x = draw();
+    const double y = Pick(g, 4) == 0 ? -x * (1 + std::ldexp(1.0, -Pick(g, 60))) : draw();
+    for (char op : {'+', '-', '*', '/', 's'}) {
+      const double a = op == 's' ? std::fabs(x) : x;
+      if (op == '/' && y == 0.0) continue;
+      const Interval A(a), B(y);
+      const Interval r = op == '+' ? A + B : op == '-' ? A - B : op == '*' ? A * B : op == '/' ? A / B : Sqrt(A);
+      const double dn = Directed(FE_DOWNWARD, a, y, op), up = Directed(FE_UPWARD, a, y, op);
+      ASSERT_LE(r.lo(), dn) << op << " " << a << " " << y;
+      ASSERT_GE(r.hi(), up) << op << " " << a << " " << y;
+      EXPECT_GE(r.lo(), std::nextafter(dn, -kInf)) << op << " " << a << " " << y;
+      EXPECT_LE(r.hi(), std::nextafter(up, kInf)) << op << " " << a << " " << y;
+      ++n;
+      if (!full) {
+        ++ordinary;
+        identical += r.lo() == dn && r.hi() == up;
+      }
+    }
+  }
+  EXPECT_GE(n, 10000);
+  EXPECT_EQ(identical, ordinary);
+  // Regression: a product this close to DBL_MAX made Dekker's partial
+  // product overflow, and the inexact result was taken as exact.
+  const double x = 0x1.62de2f0d62954p+960, y = 0x1.715ab5cbff93ep+63;
+  const Interval p = Interval(x) * Interval(y);
+  EXPECT_LE(p.lo(), Directed(FE_DOWNWARD, x, y, '*'));
+  EXPECT_GE(p.hi(), Directed(FE_UPWARD, x, y, '*'));
+}
+
 TEST(IntervalHand, Arithmetic) {
   EXPECT_TRUE(Tight(Interval(1, 2) + Interval(3, 4), 4, 6));
   EXPECT_TRUE(Tight(Interval(1, 2) - Interval(3, 4), -3, -1));

@@ -1,0 +1,202 @@
+#include "cli/montecarlo_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "cli/montecarlo_table.hpp"
+#include "core/simulator.hpp"
+#include "core/statistics.hpp"
+#include "loader/scenario_loader.hpp"
+
+namespace uavsim::cli {
+namespace {
+
+struct Options {
+  std::vector<std::string> scenarios;
+  std::uint64_t runs = 100;
+  std::uint64_t seed = 1;
+  std::string modes = "interval";
+  bool in_process = false;
+  unsigned jobs = 0;
+  std::string markdown;
+  bool no_perturb = false;
+};
+
+double NowUs() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::vector<std::string> SplitModes(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+class Progress {
+ public:
+  explicit Progress(std::uint64_t total) : total_(total), tty_(isatty(STDERR_FILENO)), start_(NowUs()) {}
+  void Tick() {
+    const std::uint64_t done = ++done_;
+    std::lock_guard<std::mutex> lock(mu_);
+    const double elapsed_s = (NowUs() - start_) * 1e-6;
+    const double eta_s = done ? elapsed_s / done * (total_ - done) : 0.0;
+    const int pct = static_cast<int>(100 * done / total_);
+    if (tty_) {
+      const int width = 30, filled = width * pct / 100;
+      std::fprintf(stderr, "\r[%s%s] %3d%% %llu/%llu runs, %.1f s elapsed, ETA %.1f s", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), pct, static_cast<unsigned long long>(done),
+                   static_cast<unsigned long long>(total_), elapsed_s, eta_s);
+      if (done == total_) std::fprintf(stderr, "\n");
+    } else if (pct / 10 != last_decile_ || done == total_) {
+      last_decile_ = pct / 10;
+      std::fprintf(stderr, "montecarlo: %llu/%llu runs (%d%%), %.1f s elapsed, ETA %.1f s\n",
+                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_), pct, elapsed_s, eta_s);
+    }
+  }
+  double ElapsedS() const { return (NowUs() - start_) * 1e-6; }
+
+ private:
+  std::uint64_t total_;
+  bool tty_;
+  double start_;
+  std::atomic<std::uint64_t> done_{0};
+  std::mutex mu_;
+  int last_decile_ = -1;
+};
+
+core::RunSummary RunOne(const core::Scenario& s, std::uint64_t seed, bool perturb) {
+  std::vector<double> compute;
+  core::RunOptions o;
+  o.keep_states = false;
+  o.perturb = perturb;
+  o.now_us = NowUs;
+  const core::RunResult r = core::RunInProcess(s, seed, o, [&](const core::StepRecord& rec) {
+    if (rec.step == 0) return;
+    for (std::size_t a = 0; a < rec.compute_us.size(); ++a) {
+      // Agents that did not step (arrived) report 0 and are not counted.
+      if (rec.compute_us[a] > 0.0) compute.push_back(rec.compute_us[a]);
+    }
+  });
+  return core::Summarize(r.outcome, std::move(compute));
+}
+
+int Run(const Options& opt) {
+  if (!opt.in_process) {
+    std::cerr << "uavsim montecarlo: only --in-process is available in this build\n";
+    return 2;
+  }
+  const std::vector<std::string> modes = SplitModes(opt.modes);
+  if (modes.empty()) {
+    std::cerr << "uavsim montecarlo: --modes is empty\n";
+    return 2;
+  }
+  for (const std::string& m : modes) {
+    if (!core::PresetConfig(m)) {
+      std::cerr << "uavsim montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval)\n";
+      return 2;
+    }
+  }
+  if (opt.runs == 0) {
+    std::cerr << "uavsim montecarlo: --runs must be >= 1\n";
+    return 2;
+  }
+  // Load everything first: a bad file stops before any run.
+  std::vector<core::Scenario> scenarios;
+  for (const std::string& p : opt.scenarios) scenarios.push_back(loader::LoadScenarioFile(p));
+
+  struct Job {
+    std::size_t cell;  // scenario x mode
+    std::uint64_t run;
+  };
+  std::vector<core::Scenario> cells;
+  std::vector<TableRow> rows;
+  for (const core::Scenario& s : scenarios) {
+    for (const std::string& m : modes) {
+      core::Scenario c = s;
+      c.algorithm = *core::PresetConfig(m);
+      c.algorithm.sensor = s.algorithm.sensor;  // the scenario's sensors, the mode's algorithm
+      cells.push_back(c);
+      rows.push_back({s.name, m, static_cast<std::uint32_t>(s.agents.size()), {}});
+    }
+  }
+  std::vector<std::vector<core::RunSummary>> results(cells.size(), std::vector<core::RunSummary>(opt.runs));
+  std::vector<Job> jobs;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    for (std::uint64_t i = 0; i < opt.runs; ++i) jobs.push_back({c, i});
+  }
+  const unsigned threads = opt.jobs ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  Progress progress(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex err_mu;
+  std::string error;
+  auto worker = [&]() {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      try {
+        results[jobs[j].cell][jobs[j].run] = RunOne(cells[jobs[j].cell], opt.seed + jobs[j].run, !opt.no_perturb);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(err_mu);
+        error = e.what();
+      }
+      progress.Tick();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  if (!error.empty()) {
+    std::cerr << "uavsim montecarlo: a run failed: " << error << "\n";
+    return 1;
+  }
+  for (std::size_t c = 0; c < cells.size(); ++c) rows[c].stats = core::Aggregate(results[c]);
+
+  std::ostringstream header;
+  header << "Monte Carlo: " << opt.runs << " runs per scenario and mode, seeds " << opt.seed << ".."
+         << opt.seed + opt.runs - 1 << (opt.no_perturb ? ", unperturbed" : ", perturbed initial states")
+         << ", in-process on " << threads << " threads, " << progress.ElapsedS() << " s wall\n\n";
+  const std::string table = header.str() + FormatMarkdownTable(rows);
+  std::cout << table;
+  if (!opt.markdown.empty()) {
+    const std::string tmp = opt.markdown + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << table;
+      if (!f) {
+        std::cerr << "uavsim montecarlo: cannot write " << opt.markdown << "\n";
+        return 1;
+      }
+    }
+    std::rename(tmp.c_str(), opt.markdown.c_str());  // nothing half-written
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddMonteCarloCommand(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("montecarlo", "Monte-Carlo study: many perturbed runs per scenario and mode");
+  cmd->add_option("scenarios", opt->scenarios, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--runs", opt->runs, "Runs per scenario and mode")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
+  cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")->capture_default_str();
+  cmd->add_flag("--in-process", opt->in_process, "Run in this process on all cores");
+  cmd->add_option("--jobs", opt->jobs, "Threads (default: all cores)");
+  cmd->add_option("--markdown", opt->markdown, "Also write the table to this Markdown file");
+  cmd->add_flag("--no-perturb", opt->no_perturb, "Do not perturb the initial states (noise only)");
+  return [cmd, opt]() { return *cmd ? Run(*opt) : -1; };
+}
+
+}  // namespace uavsim::cli
