@@ -1,6 +1,11 @@
 #include "loader/scenario_loader.hpp"
 
+// yaml-cpp 0.7's node/impl.h trips GCC 12's -Wdangling-pointer (a false
+// positive inside the library's own code); keep our warnings clean of it.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdangling-pointer"
 #include <yaml-cpp/yaml.h>
+#pragma GCC diagnostic pop
 
 #include <array>
 #include <cctype>
