@@ -35,6 +35,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(loader)
+add_subdirectory(record)
 if(UAVSIM_BUILD_DDS)
   find_package(fastcdr REQUIRED)
   find_package(fastrtps 2.9 REQUIRED)

@@ -1,6 +1,8 @@
 // uavsim: the command-line front end. Subcommands:
 //   run SCENARIO [--in-process] [--seed N]   run one scenario
 //   validate SCENARIO...                     check scenario files
+//   run --in-process SCENARIO --record FILE.db   also write the run record
+//   check RECORD CHECKS.yaml | report RECORD -o DIR | export RECORD --csv DIR
 // Exit codes: 0 success, 1 run failure, 2 bad input or usage.
 #include <cstdio>
 #include <iostream>
@@ -10,7 +12,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/check_command.hpp"
+#include "cli/export_command.hpp"
 #include "cli/montecarlo_command.hpp"
+#include "cli/report_command.hpp"
+#include "cli/run_recorder.hpp"
 #include "cli/summary.hpp"
 #include "core/simulator.hpp"
 #include "loader/scenario_loader.hpp"
@@ -22,13 +28,17 @@ namespace {
 
 using namespace uavsim;
 
-int RunInProcessCommand(const std::string& path, std::optional<std::uint64_t> seed_opt, bool perturb) {
+int RunInProcessCommand(const std::string& path, std::optional<std::uint64_t> seed_opt, bool perturb,
+                        const std::string& record_path) {
   const core::Scenario scenario = loader::LoadScenarioFile(path);
   const std::uint64_t seed = seed_opt.value_or(scenario.default_seed);
   core::RunOptions options;
   options.keep_states = false;
   options.perturb = perturb;
-  const core::RunResult result = core::RunInProcess(scenario, seed, options);
+  std::optional<cli::RunRecorder> recorder;  // streams every step into the record
+  if (!record_path.empty()) recorder.emplace(record_path, scenario, seed, options);
+  const core::RunResult result = core::RunInProcess(scenario, seed, options, recorder ? recorder->OnStep() : nullptr);
+  if (recorder) recorder->Finish(result);
   std::cout << cli::FormatOutcome(scenario, result.outcome);
   return 0;
 }
@@ -63,6 +73,8 @@ int main(int argc, char** argv) {
   bool perturb = false;
   run->add_flag("--perturb", perturb,
                 "Perturb the initial states from the seed, as Monte-Carlo run 'seed' does (in-process only)");
+  std::string record_path;
+  run->add_option("--record", record_path, "Also write the run into this run record (SQLite; created or appended to)");
 #ifdef UAVSIM_WITH_DDS
   cli::RunDistributedArgs dds_args;
   cli::AddRunDistributedOptions(*run, dds_args);
@@ -71,6 +83,9 @@ int main(int argc, char** argv) {
 #endif
 
   const std::function<int()> montecarlo = cli::AddMonteCarloCommand(app);
+  const std::function<int()> check = cli::AddCheckCommand(app);
+  const std::function<int()> report = cli::AddReportCommand(app);
+  const std::function<int()> export_record = cli::AddExportCommand(app);
 
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files and report every error");
   std::vector<std::string> validate_paths;
@@ -92,12 +107,18 @@ int main(int argc, char** argv) {
       }
       seed = dds_args.seed;
 #endif
-      return RunInProcessCommand(run_path, seed, perturb);
+      return RunInProcessCommand(run_path, seed, perturb, record_path);
     }
     if (*validate) return ValidateCommand(validate_paths);
     if (const int rc = montecarlo(); rc >= 0) return rc;
+    if (const int rc = check(); rc >= 0) return rc;
+    if (const int rc = report(); rc >= 0) return rc;
+    if (const int rc = export_record(); rc >= 0) return rc;
   } catch (const loader::ConfigError& e) {
     std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const record::RecordError& e) {  // e.g. --record names a file that is not a run record
+    std::cerr << "uavsim: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "uavsim: error: " << e.what() << "\n";

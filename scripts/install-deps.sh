@@ -15,6 +15,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # integration tests: processes, namespaces
   iproute2 procps python3
+  # uavsim report (PNG plots of a run record)
+  python3-matplotlib python3-numpy
 )
 
 missing=()

@@ -25,6 +25,15 @@ target_link_libraries(loader_scenario_loader_test PRIVATE uavsim_loader)
 target_compile_definitions(loader_scenario_loader_test PRIVATE
   UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The run record (record/) and its commands (cli/check, report, export).
+uavsim_unit_test(record_writer_test unit/record/record_writer_test.cpp)
+target_link_libraries(record_writer_test PRIVATE uavsim_record uavsim_loader SQLite::SQLite3)
+target_compile_definitions(record_writer_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+uavsim_unit_test(cli_checks_test unit/cli/checks_loader_test.cpp unit/cli/checks_test.cpp)
+target_link_libraries(cli_checks_test PRIVATE uavsim_cli_record uavsim_loader)
+target_compile_definitions(cli_checks_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(integration_record)
+
 if(UAVSIM_BUILD_DDS)
   add_subdirectory(integration)
 endif()

@@ -1,0 +1,16 @@
+// `uavsim export RECORD --csv DIR`: writes every table of a run record as
+// DIR/<table>.csv (header row, RFC 4180 quoting, NULL as an empty field).
+// Exit: 0 written, 1 a file could not be written, 2 bad input (not a record).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace uavsim::cli {
+
+// Adds the subcommand; the returned function runs it if it was selected
+// (its exit code) and returns -1 otherwise.
+std::function<int()> AddExportCommand(CLI::App& app);
+
+}  // namespace uavsim::cli
