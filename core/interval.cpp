@@ -16,13 +16,13 @@ namespace {
 namespace bi = boost::numeric::interval_lib;
 
 // Outward rounding without touching the FPU mode. Each bound is computed in
-// round-to-nearest; error-free transformations (TwoSum, Dekker's product)
+// round-to-nearest; error-free transformations (TwoSum, an fma residual)
 // tell whether and in which direction it was rounded, and only then is it
 // moved one ulp outward. So exact results stay exact ([1,2] + [3,4] is
 // [4,6]) and inexact ones are enclosed. Switching the rounding mode around
 // every operation (rounded_arith_std) measured about ten times slower on
 // x86-64 and would affect arithmetic outside this file under -O2.
-constexpr double kBig = 1e290;    // beyond this the splits below may overflow
+constexpr double kBig = 1e290;    // margin below overflow for the error terms
 constexpr double kTiny = 1e-290;  // below this products may lose bits to underflow
 
 inline double NextUp(double x) {
@@ -44,29 +44,17 @@ inline int AddError(double x, double y, double r) {
   return (e > 0.0) - (e < 0.0);
 }
 
-// Rounding error e = exact - r of r = fl(x * y), exactly (Dekker's product
-// with Veltkamp splits). Returns false if it cannot be told (overflow or
-// underflow range).
+// Rounding error e = exact - r of r = fl(x * y), exactly: fma rounds once,
+// and x * y - r is representable unless it underflows. std::fma is
+// correctly rounded by definition, so hardware and software fma agree bit
+// for bit. Returns false if it cannot be told (overflow, underflow range).
 inline bool MulErrorValue(double x, double y, double r, double& e) {
   if (x == 0.0 || y == 0.0 || !std::isfinite(x) || !std::isfinite(y)) {
     e = 0.0;
     return true;
   }
-  // |r| <= kBig as well: near DBL_MAX the partial product xh * yh can round
-  // to inf, making e NaN, whose Sign() of 0 would claim an exact product.
-  if (!std::isfinite(r) || std::fabs(x) > kBig || std::fabs(y) > kBig || std::fabs(r) > kBig ||
-      std::fabs(r) < kTiny) {
-    return false;
-  }
-  auto split = [](double a, double& hi, double& lo) {
-    const double c = 134217729.0 * a;  // 2^27 + 1
-    hi = c - (c - a);
-    lo = a - hi;
-  };
-  double xh, xl, yh, yl;
-  split(x, xh, xl);
-  split(y, yh, yl);
-  e = ((xh * yh - r) + xh * yl + xl * yh) + xl * yl;
+  if (!std::isfinite(r) || std::fabs(r) > kBig || std::fabs(r) < kTiny) return false;
+  e = std::fma(x, y, -r);
   return true;
 }
 
@@ -129,9 +117,9 @@ Boost ToBoost(const Interval& x) { return Boost(x.lo(), x.hi(), true); }
 
 // Two ulps outward: covers the < 1 ulp error of glibc's libm functions.
 double Down(double v) {
-  return std::nextafter(std::nextafter(v, -kInf), -kInf);
+  return NextDown(NextDown(v));
 }
-double Up(double v) { return std::nextafter(std::nextafter(v, kInf), kInf); }
+double Up(double v) { return NextUp(NextUp(v)); }
 
 }  // namespace
 
