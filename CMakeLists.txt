@@ -11,7 +11,7 @@ endif()
 
 option(UAVSIM_BUILD_TESTS "Build the tests" ON)
 option(UAVSIM_BUILD_BENCH "Build the benchmarks" ON)
-option(UAVSIM_BUILD_DDS "Build the distributed processes (Fast DDS)" OFF)
+option(UAVSIM_BUILD_DDS "Build the distributed processes (Fast DDS)" ON)
 
 # Project-wide warnings; generated code gets its own target without them.
 add_library(uavsim_warnings INTERFACE)

@@ -1,0 +1,256 @@
+#include "agent/agent_node.hpp"
+
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include "core/simulator.hpp"
+#include "dds/conversions.hpp"
+#include "dds/guid.hpp"
+#include "dds/profiles.hpp"
+#include "loader/scenario_loader.hpp"
+
+namespace uavsim::agent {
+
+namespace {
+
+std::chrono::steady_clock::duration Seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+}
+
+std::string LoggerName(int slot) {
+  return slot >= 0 ? "agent-" + std::to_string(slot) : "agent-p" + std::to_string(::getpid());
+}
+
+}  // namespace
+
+AgentNode::AgentNode(AgentOptions options) : options_(std::move(options)) {
+  log_ = dds::MakeLogger(LoggerName(options_.requested_slot), options_.node.log_level);
+  stop_ = std::make_unique<dds::StopSignal>(wakeup_);
+  instance_id_ = dds::MakeInstanceId();
+  const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
+  dds::LoadProfiles(profiles);
+  log().debug("profiles {}", profiles);
+  participant_ = std::make_unique<dds::Participant>(options_.node.domain_id, log_->name(), *log_);
+  // Readers first: by the time the world sees our join, they exist.
+  assign_reader_ = std::make_unique<dds::AssignReader>(*participant_, dds::kAssignTopic, &wakeup_);
+  tick_reader_ = std::make_unique<dds::TickReader>(*participant_, dds::kTickTopic, &wakeup_);
+  state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);
+  state_writer_ = std::make_unique<dds::StateWriter>(*participant_, dds::kStateTopic, &wakeup_);
+  join_writer_ = std::make_unique<dds::JoinWriter>(*participant_, dds::kJoinTopic, &wakeup_);
+}
+
+AgentNode::~AgentNode() = default;
+
+void AgentNode::PublishJoin(bool idle) {
+  wire::Join j;
+  j.instance_id(instance_id_);
+  j.role(wire::ROLE_AGENT);
+  j.host(dds::HostName());
+  j.pid(static_cast<std::uint32_t>(::getpid()));
+  j.requested_slot(options_.requested_slot);
+  j.idle(idle);
+  join_writer_->Write(j);
+}
+
+int AgentNode::Run() {
+  PublishJoin(true);
+  log().info("joined domain {} as {}", options_.node.domain_id, instance_id_);
+  while (!shutdown_) {
+    if (stop_->requested()) {
+      log().info("signal {}: exiting", stop_->signal());
+      return kExitOk;
+    }
+    HandleAssigns();
+    HandleTicks();
+    HandleStates();
+    MaybePublishInitial();
+    MaybeStep();
+    if (shutdown_) break;
+    if (auto rc = CheckWorld()) return *rc;
+    // Wake on a tick, an assignment, a match change, or once the states the
+    // pending tick needs can all be there; at the latest for the deadline checks.
+    const std::uint64_t needed = StatesNeeded();
+    state_reader_->WakeWhenUnread(needed);
+    if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
+    wakeup_.WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
+  }
+  log().info("shutdown command: exiting");
+  return kExitOk;
+}
+
+std::uint64_t AgentNode::StatesNeeded() const {
+  if (!run_ || !run_->pending || !run_->own.IsActive()) return dds::StateReader::kNeverWake;
+  const auto it = run_->states.find(run_->pending->step());
+  std::uint64_t missing = 0;
+  for (std::uint32_t id : run_->pending->active()) {
+    if (id != run_->slot && (it == run_->states.end() || it->second.count(id) == 0)) ++missing;
+  }
+  return missing == 0 ? 1 : missing;
+}
+
+void AgentNode::HandleAssigns() {
+  assign_reader_->TakeAll([&](const wire::Assign& a, const eprosima::fastdds::dds::SampleInfo& info) {
+    if (a.instance_id() != instance_id_) return;  // someone else's
+    if (served_runs_.count(a.run_id()) != 0) return;
+    if (run_) {
+      log().warn("assignment to run {:016x} while in run {:016x}: ignored", a.run_id(), run_->run_id);
+      return;
+    }
+    RunState r;
+    r.run_id = a.run_id();
+    r.slot = a.slot();
+    try {
+      r.scenario = loader::LoadScenarioText(a.scenario_yaml(), "assign(run " + std::to_string(a.run_id()) + ")");
+    } catch (const loader::ConfigError& e) {
+      log().error("assigned scenario rejected: {}", e.what());
+      return;
+    }
+    if (r.slot >= r.scenario.agents.size()) {
+      log().error("assigned slot {} but the scenario has {} agents", r.slot, r.scenario.agents.size());
+      return;
+    }
+    if (log_->name() != LoggerName(static_cast<int>(r.slot))) {
+      auto named = spdlog::get(LoggerName(static_cast<int>(r.slot)));
+      log_ = named ? named : dds::MakeLogger(LoggerName(static_cast<int>(r.slot)), options_.node.log_level);
+    }
+    r.controller = std::make_unique<core::AgentController>(r.slot, r.scenario.agents[r.slot], r.scenario.algorithm,
+                                                           r.scenario.dt_s, r.scenario.waypoint_tolerance_m,
+                                                           a.seed());
+    r.own = core::InitialStates(r.scenario, a.seed(), a.perturb()).at(r.slot);
+    r.readers_expected = a.state_readers_expected();
+    r.assigned_at = r.last_tick_at = Clock::now();
+    world_prefix_ = dds::PrefixOf(info.publication_handle);
+    log().info("assigned slot {} ('{}') of run {:016x}, scenario '{}', seed {}", r.slot,
+               r.scenario.agents[r.slot].name, r.run_id, r.scenario.name, a.seed());
+    served_runs_.insert(r.run_id);
+    run_ = std::move(r);
+  });
+}
+
+void AgentNode::MaybePublishInitial() {
+  if (!run_ || run_->published_initial) return;
+  // State 0 is our "ready": hold it until every state reader of the run
+  // (other agents, world, monitors) has matched our writer, bounded.
+  const bool matched = state_writer_->matched().count() >= static_cast<int>(run_->readers_expected);
+  const bool late = Clock::now() - run_->assigned_at > Seconds(options_.ready_timeout_s);
+  if (!matched && !late) return;
+  if (!matched) {
+    log().warn("state writer matched {} of {} readers after {:.1f} s: publishing state 0 anyway",
+               state_writer_->matched().count(), run_->readers_expected, options_.ready_timeout_s);
+  }
+  state_writer_->Write(dds::ToWire(run_->own, run_->run_id, 0, 0.0));
+  run_->published_initial = true;
+  run_->last_tick_at = Clock::now();
+}
+
+void AgentNode::HandleTicks() {
+  tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo&) {
+    if (t.command() == wire::TICK_SHUTDOWN) {
+      shutdown_ = true;
+      return;
+    }
+    if (!run_) return;  // between runs: a late tick of a finished run
+    const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
+    if (auto bad = dds::CheckTick(t, run_->run_id, n)) {
+      run_->rejects.Count(*bad);
+      return;
+    }
+    run_->last_tick_at = Clock::now();
+    if (t.command() == wire::TICK_END) {
+      EndRun("end of run");
+      return;
+    }
+    if (!run_->own.IsActive()) return;  // we left the run; the others go on
+    if (t.step() != run_->own_step) {
+      run_->rejects.Count(t.step() < run_->own_step ? dds::Reject::kStaleStep : dds::Reject::kFutureStep);
+      return;
+    }
+    run_->pending = t;
+  });
+}
+
+void AgentNode::HandleStates() {
+  // Between runs the samples stay in the reader: a peer's state 0 may come
+  // before our assignment does.
+  if (!run_) return;
+  state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo&) {
+    if (s.agent_id() == run_->slot && s.run_id() == run_->run_id) return;  // ours, looped back
+    if (!run_->own.IsActive()) return;  // we left the run: nothing more to sense
+    const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
+    // A peer is at most one step ahead of us (lockstep).
+    const dds::StepWindow window{run_->own_step, run_->own_step + 1};
+    if (auto bad = dds::CheckState(s, run_->run_id, n, window)) {
+      run_->rejects.Count(*bad);
+      return;
+    }
+    run_->states[s.step()][s.agent_id()] = dds::FromWire(s);
+  });
+}
+
+void AgentNode::MaybeStep() {
+  if (!run_ || !run_->pending) return;
+  RunState& r = *run_;
+  const std::uint64_t k = r.pending->step();
+  auto& at = r.states[k];
+  bool self_active = false;
+  for (std::uint32_t id : r.pending->active()) {
+    if (id == r.slot) {
+      self_active = true;
+    } else if (at.count(id) == 0) {
+      return;  // still waiting for a peer's state k
+    }
+  }
+  if (!self_active) {  // we left the run (arrived); nothing to fly
+    r.pending.reset();
+    return;
+  }
+  // The states at k as the lockstep sees them: the tick's active agents with
+  // their published state, everyone else inactive (not observed).
+  std::vector<core::AgentState> at_k(r.scenario.agents.size());
+  for (std::uint32_t i = 0; i < at_k.size(); ++i) {
+    at_k[i].id = i;
+    at_k[i].status = core::AgentStatus::kLost;
+  }
+  for (std::uint32_t id : r.pending->active()) at_k[id] = id == r.slot ? r.own : at[id];
+  const auto t0 = Clock::now();
+  core::StepOutput out = r.controller->Step(r.own, core::ObservationsFor(r.scenario, at_k, r.slot));
+  const double compute_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.own = out.next;
+  r.own_step = k + 1;
+  ++r.steps_done;
+  state_writer_->Write(dds::ToWire(r.own, r.run_id, r.own_step, compute_s));
+  r.pending.reset();
+  r.states.erase(r.states.begin(), r.states.upper_bound(k));
+}
+
+void AgentNode::EndRun(const char* why) {
+  log().info("run {:016x} over ({}): {} steps flown, rejected samples: {}", run_->run_id, why,
+             run_->steps_done, run_->rejects.Summary());
+  run_.reset();
+  PublishJoin(true);
+}
+
+std::optional<int> AgentNode::CheckWorld() {
+  const bool world_matched = !world_prefix_.empty() && tick_reader_->matched().Has(world_prefix_);
+  if (world_matched && tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
+  if (run_ && Clock::now() - run_->last_tick_at > Seconds(options_.world_timeout_s)) {
+    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting",
+                options_.world_timeout_s, run_->run_id);
+    return kExitWorldLost;
+  }
+  if (world_seen_alive_ && (!world_matched || tick_reader_->alive_writers() == 0)) {
+    if (!run_ && options_.persist) {
+      log().info("the world left; staying up for the next one (--persist)");
+      world_seen_alive_ = false;
+      world_prefix_.clear();
+      return std::nullopt;
+    }
+    log().error("the world's tick writer is gone ({}): world lost, exiting",
+                world_matched ? "liveliness lost" : "unmatched");
+    return kExitWorldLost;
+  }
+  return std::nullopt;
+}
+
+}  // namespace uavsim::agent

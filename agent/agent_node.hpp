@@ -1,0 +1,99 @@
+// One UAV process over DDS (ARCHITECTURE.md §2). It announces itself on
+// uavsim/join, takes the run the world assigns it (slot, seed, scenario
+// YAML), publishes its state 0, and then for every tick k: waits until it
+// holds state k of every agent in the tick's active set (from uavsim/state,
+// never from the world), runs core::AgentController::Step, publishes state
+// k+1. Serves runs one after another until told to shut down. Exits by
+// itself when the world is gone.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <spdlog/logger.h>
+
+#include "core/agent_controller.hpp"
+#include "core/scenario.hpp"
+#include "dds/node_support.hpp"
+#include "dds/topics.hpp"
+#include "dds/validation.hpp"
+
+namespace uavsim::agent {
+
+struct AgentOptions {
+  dds::NodeOptions node;
+  int requested_slot = -1;         // --slot, -1 = any
+  double world_timeout_s = 3.0;    // no tick for this long in a run: world lost
+  double ready_timeout_s = 5.0;    // wait this long for state readers to match
+  bool persist = false;            // survive the world leaving (serve the next world)
+};
+
+// Exit codes of Run().
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;
+inline constexpr int kExitWorldLost = 3;
+
+class AgentNode {
+ public:
+  explicit AgentNode(AgentOptions options);
+  ~AgentNode();
+  int Run();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct RunState {
+    std::uint64_t run_id = 0;
+    std::uint32_t slot = 0;
+    core::Scenario scenario;
+    std::unique_ptr<core::AgentController> controller;
+    core::AgentState own;
+    std::uint64_t own_step = 0;         // step of `own`
+    bool published_initial = false;
+    std::uint32_t readers_expected = 0;
+    Clock::time_point assigned_at;
+    Clock::time_point last_tick_at;
+    std::optional<wire::Tick> pending;  // tick waiting for states
+    // step -> agent id -> state of that step (others only).
+    std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;
+    dds::RejectCounter rejects;
+    std::uint64_t steps_done = 0;
+  };
+
+  void PublishJoin(bool idle);
+  void HandleAssigns();
+  void HandleTicks();
+  void HandleStates();
+  void MaybePublishInitial();
+  void MaybeStep();
+  // How many unread state samples make a step possible (kNeverWake if none).
+  std::uint64_t StatesNeeded() const;
+  void EndRun(const char* why);
+  // Returns an exit code if the world is gone, else nullopt.
+  std::optional<int> CheckWorld();
+  spdlog::logger& log() { return *log_; }
+
+  AgentOptions options_;
+  std::string instance_id_;
+  std::shared_ptr<spdlog::logger> log_;
+  dds::Wakeup wakeup_;
+  std::unique_ptr<dds::StopSignal> stop_;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::JoinWriter> join_writer_;
+  std::unique_ptr<dds::StateWriter> state_writer_;
+  std::unique_ptr<dds::AssignReader> assign_reader_;
+  std::unique_ptr<dds::TickReader> tick_reader_;
+  std::unique_ptr<dds::StateReader> state_reader_;
+  std::optional<RunState> run_;
+  std::set<std::uint64_t> served_runs_;
+  std::string world_prefix_;   // participant prefix of the world that assigned us
+  bool world_seen_alive_ = false;
+  bool shutdown_ = false;
+};
+
+}  // namespace uavsim::agent

@@ -1,0 +1,41 @@
+// uavsim-agent: one UAV process. See agent_node.hpp.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "dds/dds_error.hpp"
+
+#include "agent/agent_node.hpp"
+
+int main(int argc, char** argv) {
+  uavsim::agent::AgentOptions options;
+  CLI::App app{"uavsim-agent: one UAV of a distributed uavsim run"};
+  uavsim::dds::AddNodeOptions(app, options.node);
+  app.add_option("--slot", options.requested_slot, "agent id to ask the world for (default: any)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--world-timeout-s", options.world_timeout_s,
+                 "in a run, exit when no tick came for this long")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ready-timeout-s", options.ready_timeout_s,
+                 "how long to wait for the other state readers to match before state 0")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--persist", options.persist, "stay up when the world leaves (serve the next world)");
+  app.failure_message(CLI::FailureMessage::help);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return e.get_exit_code() == 0 ? 0 : 2;
+  }
+  try {
+    uavsim::agent::AgentNode node(options);
+    return node.Run();
+  } catch (const uavsim::dds::ProfileError& e) {
+    std::fprintf(stderr, "uavsim-agent: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "uavsim-agent: %s\n", e.what());
+    return uavsim::agent::kExitError;
+  }
+}

@@ -1,0 +1,236 @@
+#include "cli/launch.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <unistd.h>
+
+#include "cli/child_process.hpp"
+#include "cli/shm_cleanup.hpp"
+#include "loader/scenario_loader.hpp"
+
+namespace uavsim::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int g_signal_pipe[2] = {-1, -1};
+volatile std::sig_atomic_t g_signal = 0;
+
+void OnSignal(int sig) {
+  g_signal = sig;
+  const char c = 1;
+  [[maybe_unused]] const ssize_t n = ::write(g_signal_pipe[1], &c, 1);
+}
+
+// Catches SIGINT/SIGTERM/SIGHUP for the duration of a run; restores after.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    if (::pipe2(g_signal_pipe, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("pipe failed");
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = OnSignal;
+    sigemptyset(&sa.sa_mask);
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &sa, &old_[s]);
+  }
+  ~SignalGuard() {
+    for (auto& kv : old_) ::sigaction(kv.first, &kv.second, nullptr);
+    ::close(g_signal_pipe[0]);
+    ::close(g_signal_pipe[1]);
+  }
+  int fd() const { return g_signal_pipe[0]; }
+
+ private:
+  std::map<int, struct sigaction> old_;
+};
+
+std::map<std::string, std::string> KeyValues(const std::string& line) {
+  std::map<std::string, std::string> kv;
+  std::istringstream in(line);
+  std::string word;
+  while (in >> word) {
+    const auto eq = word.find('=');
+    if (eq != std::string::npos) kv[word.substr(0, eq)] = word.substr(eq + 1);
+  }
+  return kv;
+}
+
+const char* LogLevel(int verbosity) {
+  switch (verbosity) {
+    case 0: return "warn";
+    case 1: return "info";
+    case 2: return "debug";
+    default: return "trace";
+  }
+}
+
+std::string Fixed(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
+  run_cmd.add_option("--seed", args.seed, "Run seed (default: the scenario's seed)");
+  run_cmd.add_option("--domain", args.domain_id, "DDS domain id of the run's processes (default: from the pid, 1..200)")
+      ->check(CLI::Range(0, 232));
+  run_cmd.add_option("--agents", args.agents, "Agent processes (default: the scenario's agent count)")
+      ->check(CLI::PositiveNumber);
+  run_cmd.add_flag("--realtime", args.realtime, "Pace ticks to the wall clock (dt / speed); default: fast");
+  run_cmd.add_option("--speed", args.speed, "Real-time factor for --realtime")->check(CLI::PositiveNumber);
+  run_cmd.add_option("--out", args.out_dir, "Directory of the monitor's run records")->capture_default_str();
+  run_cmd.add_flag("-v,--verbose", args.verbosity, "More log output from the processes (repeatable)");
+  run_cmd.add_option("--join-timeout-s", args.join_timeout_s, "How long the world waits for its agents")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  run_cmd.add_option("--lost-deadline-s", args.lost_deadline_s, "Silence after which an agent is declared lost")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+}
+
+std::string FindNodeBinaries() {
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("UAVSIM_BIN_DIR"); env && *env) candidates.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path());
+    candidates.push_back(exe.parent_path() / ".." / "bin");
+  }
+  for (const auto& dir : candidates) {
+    if (fs::exists(dir / "uavsim-world") && fs::exists(dir / "uavsim-agent") && fs::exists(dir / "uavsim-monitor")) {
+      return fs::weakly_canonical(dir).string();
+    }
+  }
+  throw std::runtime_error("uavsim-world, uavsim-agent and uavsim-monitor not found next to " + exe.string() +
+                           " (set UAVSIM_BIN_DIR)");
+}
+
+int RunDistributed(const RunDistributedArgs& args) {
+  const core::Scenario scenario = loader::LoadScenarioFile(args.scenario_path);
+  const auto count = static_cast<std::uint32_t>(scenario.agents.size());
+  const std::uint32_t n = args.agents.value_or(count);
+  if (n > count) {
+    throw loader::ConfigError(args.scenario_path + ": --agents " + std::to_string(n) + " but the scenario has " +
+                              std::to_string(count) + " agents");
+  }
+  const std::uint64_t seed = args.seed.value_or(scenario.default_seed);
+  const int domain = args.domain_id.value_or(1 + static_cast<int>(::getpid() % 200));
+  const std::string bin = FindNodeBinaries();
+  const std::string level = LogLevel(args.verbosity);
+  const std::string d = std::to_string(domain);
+
+  SignalGuard signals;
+  ShmCleaner shm(domain);
+  std::fprintf(stderr, "uavsim: %s, seed %llu, %u agent processes on DDS domain %d (%s)\n", scenario.name.c_str(),
+               static_cast<unsigned long long>(seed), n, domain, args.realtime ? "real time" : "fast");
+
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  children.push_back(std::make_unique<ChildProcess>(
+      "monitor", bin + "/uavsim-monitor", std::vector<std::string>{"--domain", d, "--out", args.out_dir, "--log-level", level}));
+  for (std::uint32_t i = 0; i < n; ++i) {
+    children.push_back(std::make_unique<ChildProcess>(
+        "agent", bin + "/uavsim-agent", std::vector<std::string>{"--domain", d, "--log-level", level}));
+  }
+  std::vector<std::string> world_args{args.scenario_path, "--domain", d, "--seed", std::to_string(seed),
+                                      "--agents", std::to_string(n), "--monitors", "1",
+                                      "--mode", args.realtime ? "realtime" : "fast", "--speed", Fixed(args.speed),
+                                      "--join-timeout-s", Fixed(args.join_timeout_s),
+                                      "--lost-deadline-s", Fixed(args.lost_deadline_s), "--progress",
+                                      "--log-level", level};
+  children.push_back(std::make_unique<ChildProcess>("world", bin + "/uavsim-world", world_args, true));
+  ChildProcess& world = *children.back();
+
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  LineReader reader;
+  std::string outcome_line;
+  std::uint64_t last_tenth = 0;
+  bool world_open = true;
+  bool interrupted = false;
+  while (world_open || world.running()) {
+    pollfd fds[2] = {{signals.fd(), POLLIN, 0}, {world.stdout_fd(), POLLIN, 0}};
+    ::poll(fds, world_open ? 2 : 1, 100);
+    if (g_signal != 0) {
+      interrupted = true;
+      break;
+    }
+    if (world_open && (fds[1].revents & (POLLIN | POLLHUP)) != 0) {
+      std::vector<std::string> lines;
+      world_open = reader.ReadSome(world.stdout_fd(), lines);
+      for (const auto& line : lines) {
+        if (line.rfind("progress ", 0) == 0) {
+          unsigned long long k = 0, total = 1;
+          if (std::sscanf(line.c_str(), "progress %llu %llu", &k, &total) != 2 || total == 0) continue;
+          if (tty) {
+            std::fprintf(stderr, "\ruavsim: step %llu / %llu", k, total);
+          } else if (10 * k / total > last_tenth) {
+            last_tenth = 10 * k / total;
+            std::fprintf(stderr, "uavsim: step %llu / %llu\n", k, total);
+          }
+        } else if (line.rfind("outcome ", 0) == 0) {
+          outcome_line = line;
+        } else {
+          std::printf("%s\n", line.c_str());
+        }
+      }
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  int rc = 0;
+  if (interrupted) {
+    std::fprintf(stderr, "uavsim: signal %d: stopping %zu processes\n", static_cast<int>(g_signal), children.size());
+    // The world first: it ends the run, publishes the outcome and tells the
+    // others to shut down; then whoever is left gets SIGTERM, all at once.
+    world.Stop(args.grace_s);
+    for (auto& c : children) c->Signal(SIGTERM);
+    for (auto& c : children) {
+      if (!c->WaitFor(args.grace_s)) c->Stop(0.0);
+    }
+    rc = 130;
+  } else {
+    rc = world.exit_code().value_or(1);
+    // After the world's shutdown command the others exit by themselves.
+    for (auto& c : children) {
+      if (!c->WaitFor(5.0)) {
+        std::fprintf(stderr, "uavsim: %s (pid %d) still running 5 s after the world: stopping it\n",
+                     c->name().c_str(), static_cast<int>(c->pid()));
+        c->Stop(args.grace_s);
+      }
+    }
+    const int monitor_rc = children.front()->exit_code().value_or(1);
+    if (rc == 0 && monitor_rc != 0) {
+      std::fprintf(stderr, "uavsim: the monitor failed (exit %d)\n", monitor_rc);
+      rc = 1;
+    }
+  }
+  std::vector<pid_t> pids;
+  for (auto& c : children) pids.push_back(c->pid());
+  const auto removed = shm.Clean(pids);
+  if (!removed.empty()) std::fprintf(stderr, "uavsim: removed %zu stale /dev/shm files\n", removed.size());
+
+  if (!outcome_line.empty()) {
+    auto kv = KeyValues(outcome_line);
+    std::printf("outcome: %s seed %s: %s steps (%s s simulated), %s collisions, way-points %s, %s lost, end %s\n",
+                kv["scenario"].c_str(), kv["seed"].c_str(), kv["steps"].c_str(), kv["duration_s"].c_str(),
+                kv["collisions"].c_str(), kv["waypoints"].c_str(), kv["lost"].c_str(), kv["end"].c_str());
+    std::printf("state hash: %s\n", kv["state_hash"].c_str());
+    std::printf("wall time: %s s (%s steps/s)\n", kv["wall_s"].c_str(), kv["steps_per_s"].c_str());
+    std::printf("record: %s/run-%s/summary.json\n", args.out_dir.c_str(), kv["run"].c_str());
+  } else if (rc == 0) {
+    std::fprintf(stderr, "uavsim: the world exited without an outcome\n");
+    rc = 1;
+  }
+  if (rc != 0 && !interrupted) std::fprintf(stderr, "uavsim: world exit code %d\n", rc);
+  return rc;
+}
+
+}  // namespace uavsim::cli

@@ -1,0 +1,45 @@
+// `uavsim run SCENARIO` without --in-process: starts uavsim-monitor, N
+// uavsim-agent and uavsim-world as local child processes (the executables
+// next to the uavsim binary) on a DDS domain of their own, shows progress,
+// prints the outcome and stops every child on Ctrl-C / SIGTERM (SIGTERM, then
+// SIGKILL after a grace period), then removes the /dev/shm files its children
+// left. Exit code: the world's (0 = the run completed; collisions are an
+// outcome), 2 on a bad scenario, 1 if a process failed, 130 if interrupted.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace uavsim::cli {
+
+struct RunDistributedArgs {
+  std::string scenario_path;               // set by the caller (the run positional)
+  std::optional<std::uint64_t> seed;       // --seed, default: the scenario's default_seed
+  std::optional<int> domain_id;            // --domain, default: 1 + pid % 200
+  std::optional<std::uint32_t> agents;     // --agents, default: the scenario's count
+  bool realtime = false;                   // --realtime: ticks paced at dt / speed
+  double speed = 1.0;                      // --speed: real-time factor
+  std::string out_dir = "out";             // --out: the monitor's run records
+  int verbosity = 0;                       // -v (repeatable): children's log level
+  double join_timeout_s = 30.0;            // --join-timeout-s
+  double lost_deadline_s = 2.0;            // --lost-deadline-s
+  double grace_s = 3.0;                    // SIGTERM -> SIGKILL grace period
+};
+
+// Adds --seed, --domain, --agents, --realtime, --speed, --out, -v,
+// --join-timeout-s, --lost-deadline-s to `run_cmd` (not the scenario
+// positional).
+void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args);
+
+// Throws loader::ConfigError on a bad scenario (exit code 2 for the caller).
+int RunDistributed(const RunDistributedArgs& args);
+
+// Directory holding uavsim-world / uavsim-agent / uavsim-monitor: the
+// UAVSIM_BIN_DIR environment variable, else the directory of the running
+// executable, else its ../bin. Throws std::runtime_error if none has them.
+std::string FindNodeBinaries();
+
+}  // namespace uavsim::cli

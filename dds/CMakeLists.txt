@@ -1,0 +1,19 @@
+# The only code that touches Fast DDS: profiles, participant, typed endpoints,
+# conversions to and from core, validation of incoming samples; plus the
+# process support shared by world, agent and monitor.
+add_library(uavsim_dds STATIC
+  dds_error.cpp
+  guid.cpp
+  profiles.cpp
+  qos_log.cpp
+  participant.cpp
+  conversions.cpp
+  validation.cpp
+  node_support.cpp
+)
+target_include_directories(uavsim_dds PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavsim_dds
+  PUBLIC uavsim_idl uavsim_core fastrtps fastcdr spdlog::spdlog CLI11::CLI11 Threads::Threads
+  PRIVATE uavsim_warnings)
+target_compile_definitions(uavsim_dds PRIVATE
+  UAVSIM_SOURCE_PROFILES="${PROJECT_SOURCE_DIR}/config/dds/uavsim_profiles.xml")

@@ -1,0 +1,47 @@
+// What every uavsim process (world, agent, monitor) needs around its DDS
+// participant: a named spdlog logger, stop on SIGINT/SIGTERM delivered to the
+// main loop's Wakeup, a unique instance id, and the common CLI options.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/logger.h>
+
+#include "dds/wakeup.hpp"
+
+namespace uavsim::dds {
+
+// Logger `name` writing to stderr at `level` (trace, debug, info, warn,
+// error, critical, off). Throws std::invalid_argument on an unknown level.
+std::shared_ptr<spdlog::logger> MakeLogger(const std::string& name, const std::string& level);
+
+// SIGINT, SIGTERM and SIGHUP are blocked in every thread (install before the
+// participant so DDS threads inherit the mask) and received by a helper
+// thread, which sets the flag and notifies `wakeup`. Also asks the kernel to
+// send SIGTERM when the parent dies (no orphans if the launcher is killed).
+class StopSignal {
+ public:
+  explicit StopSignal(Wakeup& wakeup);
+  bool requested() const { return signal_.load() != 0; }
+  int signal() const { return signal_.load(); }
+
+ private:
+  static std::atomic<int> signal_;
+};
+
+std::string HostName();
+// "<host>/<pid>/<8 random hex digits>": unique across processes and restarts.
+std::string MakeInstanceId();
+
+// Options shared by all processes.
+struct NodeOptions {
+  int domain_id = 0;
+  std::string profiles;           // XML profiles file ("" = resolve)
+  std::string log_level = "info";
+};
+void AddNodeOptions(CLI::App& app, NodeOptions& options);
+
+}  // namespace uavsim::dds

@@ -1,0 +1,64 @@
+#include "dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include "dds/dds_error.hpp"
+#include "dds/guid.hpp"
+#include "dds/profiles.hpp"
+#include "dds/qos_log.hpp"
+
+namespace uavsim::dds {
+
+using namespace eprosima::fastdds::dds;
+
+Participant::Participant(int domain_id, const std::string& name, spdlog::logger& log)
+    : log_(log), domain_id_(domain_id) {
+  if (domain_id < 0 || domain_id > kMaxDomainId) {
+    throw DdsError("domain id must be in 0.." + std::to_string(kMaxDomainId) + ", got " +
+                   std::to_string(domain_id));
+  }
+  auto* factory = DomainParticipantFactory::get_instance();
+  DomainParticipantQos qos;
+  CheckRc(factory->get_participant_qos_from_profile(kParticipantProfile, qos),
+          std::string("get_participant_qos_from_profile(") + kParticipantProfile + ")");
+  qos.name(name);
+  participant_ = CheckCreated(factory->create_participant(domain_id, qos),
+                              "create_participant(domain " + std::to_string(domain_id) + ")");
+  try {
+    publisher_ = CheckCreated(participant_->create_publisher(PUBLISHER_QOS_DEFAULT), "create_publisher");
+    subscriber_ =
+        CheckCreated(participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT), "create_subscriber");
+  } catch (...) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw;
+  }
+  log_.debug("participant '{}' domain {} prefix {}: {}", name, domain_id, prefix(),
+             DescribeParticipantQos(participant_->get_qos()));
+}
+
+Participant::~Participant() {
+  // Endpoints (Writer/Reader) are deleted by their owners before this runs;
+  // delete_contained_entities catches anything left.
+  const auto rc1 = participant_->delete_contained_entities();
+  const auto rc2 = DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  if (rc1 != ReturnCode_t::RETCODE_OK || rc2 != ReturnCode_t::RETCODE_OK) {
+    log_.warn("participant teardown: delete_contained_entities {}, delete_participant {}",
+              ReturnCodeName(rc1), ReturnCodeName(rc2));
+  }
+}
+
+std::string Participant::prefix() const { return PrefixText(participant_->guid().guidPrefix); }
+
+Topic* Participant::GetTopic(const std::string& short_name, TypeSupport type) {
+  auto it = topics_.find(short_name);
+  if (it != topics_.end()) return it->second;
+  CheckRc(type.register_type(participant_), "register_type(" + type.get_type_name() + ")");
+  Topic* topic = CheckCreated(
+      participant_->create_topic(TopicName(short_name), type.get_type_name(), TOPIC_QOS_DEFAULT),
+      "create_topic(" + TopicName(short_name) + ")");
+  topics_.emplace(short_name, topic);
+  return topic;
+}
+
+}  // namespace uavsim::dds

@@ -1,0 +1,52 @@
+// A DomainParticipant created from the "uavsim.participant" XML profile, with
+// one publisher and one subscriber, and the topics of uavsim registered on
+// demand. RAII: the destructor deletes every contained entity, then the
+// participant (peers see a clean leave within milliseconds).
+// Call LoadProfiles() first; construction throws DdsError on any failure.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <spdlog/logger.h>
+
+namespace uavsim::dds {
+
+// Domain ids usable with the default port mapping (7400 + 250 * id).
+inline constexpr int kMaxDomainId = 232;
+
+class Participant {
+ public:
+  // `name` shows in discovery (e.g. "world", "agent-3").
+  Participant(int domain_id, const std::string& name, spdlog::logger& log);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  spdlog::logger& log() { return log_; }
+  int domain_id() const { return domain_id_; }
+  // Hex GUID prefix of this participant (see guid.hpp).
+  std::string prefix() const;
+
+  // The topic "uavsim/<short_name>" of type `type`, created on first use.
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& short_name,
+                                          eprosima::fastdds::dds::TypeSupport type);
+
+ private:
+  spdlog::logger& log_;
+  int domain_id_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace uavsim::dds

@@ -1,0 +1,24 @@
+// The typed endpoints of every uavsim topic (see idl/uavsim.idl for fields).
+#pragma once
+
+#include "uavsim.h"
+#include "uavsimPubSubTypes.h"
+
+#include "dds/endpoints.hpp"
+
+namespace uavsim::dds {
+
+using JoinWriter = Writer<wire::Join, wire::JoinPubSubType>;
+using JoinReader = Reader<wire::Join, wire::JoinPubSubType>;
+using AssignWriter = Writer<wire::Assign, wire::AssignPubSubType>;
+using AssignReader = Reader<wire::Assign, wire::AssignPubSubType>;
+using TickWriter = Writer<wire::Tick, wire::TickPubSubType>;
+using TickReader = Reader<wire::Tick, wire::TickPubSubType>;
+using StateWriter = Writer<wire::State, wire::StatePubSubType>;
+using StateReader = Reader<wire::State, wire::StatePubSubType>;
+using EventWriter = Writer<wire::Event, wire::EventPubSubType>;
+using EventReader = Reader<wire::Event, wire::EventPubSubType>;
+using OutcomeWriter = Writer<wire::Outcome, wire::OutcomePubSubType>;
+using OutcomeReader = Reader<wire::Outcome, wire::OutcomePubSubType>;
+
+}  // namespace uavsim::dds

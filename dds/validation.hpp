@@ -1,0 +1,57 @@
+// Validation of incoming samples at the DDS boundary. A sample from another
+// run, about an unknown agent, with a step outside the window the receiver
+// expects, with a non-finite number or an out-of-range enum is rejected and
+// counted, never passed on to core.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "uavsim.h"
+
+namespace uavsim::dds {
+
+enum class Reject : std::uint8_t {
+  kNonFinite = 0,   // NaN or infinity in a number
+  kWrongRun = 1,    // run id is not the receiver's current run
+  kUnknownAgent = 2,// agent id outside 0..agent_count-1
+  kStaleStep = 3,   // step before the expected window
+  kFutureStep = 4,  // step after the expected window
+  kBadValue = 5,    // enum / status out of range, empty active set entry...
+};
+inline constexpr std::size_t kRejectKinds = 6;
+const char* ToString(Reject r);
+
+// Counts rejections per reason (single-threaded: the owner's main loop).
+class RejectCounter {
+ public:
+  void Count(Reject r) { ++counts_[static_cast<std::size_t>(r)]; }
+  std::uint64_t count(Reject r) const { return counts_[static_cast<std::size_t>(r)]; }
+  std::uint64_t total() const;
+  // "wrong-run 3, stale-step 1" or "none".
+  std::string Summary() const;
+  void Reset() { counts_.fill(0); }
+
+ private:
+  std::array<std::uint64_t, kRejectKinds> counts_{};
+};
+
+// The steps a receiver accepts: min_step..max_step inclusive.
+struct StepWindow {
+  std::uint64_t min_step = 0;
+  std::uint64_t max_step = 0;
+};
+
+bool IsFinite(const wire::Vec3& v);
+
+// State samples of run `run_id` with `agent_count` agents.
+std::optional<Reject> CheckState(const wire::State& s, std::uint64_t run_id, std::uint32_t agent_count,
+                                 StepWindow window);
+// Ticks of run `run_id` (active ids < agent_count, strictly increasing).
+std::optional<Reject> CheckTick(const wire::Tick& t, std::uint64_t run_id, std::uint32_t agent_count);
+std::optional<Reject> CheckEvent(const wire::Event& e, std::uint64_t run_id, std::uint32_t agent_count);
+std::optional<Reject> CheckOutcome(const wire::Outcome& o);
+
+}  // namespace uavsim::dds

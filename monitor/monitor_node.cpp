@@ -1,0 +1,217 @@
+#include "monitor/monitor_node.hpp"
+
+#include <algorithm>
+
+#include <unistd.h>
+
+#include "core/run_tracker.hpp"
+#include "dds/conversions.hpp"
+#include "dds/profiles.hpp"
+#include "loader/scenario_loader.hpp"
+
+namespace uavsim::monitor {
+
+namespace {
+using eprosima::fastdds::dds::SampleInfo;
+constexpr std::uint32_t kMaxAgents = 256;  // max_instances of the state topic
+}  // namespace
+
+MonitorNode::MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder)
+    : options_(std::move(options)),
+      recorder_(std::move(recorder)),
+      log_(dds::MakeLogger("monitor", options_.node.log_level)) {
+  stop_ = std::make_unique<dds::StopSignal>(wakeup_);
+  const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
+  dds::LoadProfiles(profiles);
+  participant_ = std::make_unique<dds::Participant>(options_.node.domain_id, "monitor", *log_);
+  assign_reader_ = std::make_unique<dds::AssignReader>(*participant_, dds::kAssignTopic, &wakeup_);
+  tick_reader_ = std::make_unique<dds::TickReader>(*participant_, dds::kTickTopic, &wakeup_);
+  state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);
+  event_reader_ = std::make_unique<dds::EventReader>(*participant_, dds::kEventTopic, &wakeup_);
+  outcome_reader_ = std::make_unique<dds::OutcomeReader>(*participant_, dds::kOutcomeTopic, &wakeup_);
+  join_writer_ = std::make_unique<dds::JoinWriter>(*participant_, dds::kJoinTopic, &wakeup_);
+}
+
+MonitorNode::~MonitorNode() = default;
+
+int MonitorNode::Run() {
+  wire::Join j;
+  j.instance_id(dds::MakeInstanceId());
+  j.role(wire::ROLE_MONITOR);
+  j.host(dds::HostName());
+  j.pid(static_cast<std::uint32_t>(::getpid()));
+  j.requested_slot(-1);
+  j.idle(true);
+  join_writer_->Write(j);
+  log().info("recording domain {} into {}", options_.node.domain_id, options_.out_dir);
+  while (!shutdown_) {
+    if (stop_->requested()) {
+      log().info("signal {}: exiting", stop_->signal());
+      return kExitOk;
+    }
+    // Assignments first: they carry the scenario the rest is measured with.
+    HandleAssigns();
+    HandleTicks();
+    HandleStates();
+    HandleEvents();
+    HandleOutcomes();
+    if (shutdown_) break;
+    if (auto rc = CheckWorld()) return *rc;
+    // States come one per agent per step: wake once per step's worth of them.
+    std::uint64_t batch = 1;
+    if (current_run_) batch = std::max<std::uint64_t>(1, runs_[*current_run_].info.agents);
+    state_reader_->WakeWhenUnread(batch);
+    if (state_reader_->unread() >= batch) continue;
+    wakeup_.WaitFor(std::chrono::milliseconds(100));
+  }
+  log().info("shutdown command: exiting");
+  return kExitOk;
+}
+
+MonitorNode::RunData& MonitorNode::Data(std::uint64_t run_id) {
+  auto it = runs_.find(run_id);
+  if (it == runs_.end()) {
+    it = runs_.emplace(run_id, RunData{}).first;
+    it->second.info.run_id = run_id;
+  }
+  return it->second;
+}
+
+void MonitorNode::HandleAssigns() {
+  assign_reader_->TakeAll([&](const wire::Assign& a, const SampleInfo&) {
+    RunData& r = Data(a.run_id());
+    if (r.scenario) return;  // every agent's assignment carries the same scenario
+    try {
+      r.scenario = loader::LoadScenarioText(a.scenario_yaml(), "assign(run " + std::to_string(a.run_id()) + ")");
+    } catch (const loader::ConfigError& e) {
+      log().error("run {:016x}: assigned scenario rejected: {}", a.run_id(), e.what());
+      return;
+    }
+    r.info.scenario = r.scenario->name;
+    r.info.seed = a.seed();
+    r.info.agents = a.agent_count();
+    r.info.scenario_yaml = a.scenario_yaml();
+    recorder_->BeginRun(r.info);
+    current_run_ = a.run_id();
+    last_tick_at_ = Clock::now();
+    log().info("run {:016x}: scenario '{}', seed {}, {} agents -> {}", a.run_id(), r.info.scenario, a.seed(),
+               a.agent_count(), recorder_->Location(a.run_id()));
+  });
+}
+
+void MonitorNode::HandleTicks() {
+  tick_reader_->TakeAll([&](const wire::Tick& t, const SampleInfo&) {
+    if (t.command() == wire::TICK_SHUTDOWN) {
+      shutdown_ = true;
+      return;
+    }
+    RunData& r = Data(t.run_id());
+    const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
+    if (auto bad = dds::CheckTick(t, t.run_id(), n)) {
+      r.rejects.Count(*bad);
+      return;
+    }
+    last_tick_at_ = Clock::now();
+    r.ticks[t.step()] = t.active();
+    if (t.command() == wire::TICK_END) r.ended = true;
+    RecordCompleteSteps(r);
+  });
+}
+
+void MonitorNode::HandleStates() {
+  state_reader_->TakeAll([&](const wire::State& s, const SampleInfo&) {
+    RunData& r = Data(s.run_id());
+    const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
+    // Steps already recorded are stale; nothing runs further than the step limit.
+    const std::uint64_t max_step = r.scenario ? r.scenario->StepCount() : ~0ULL;
+    if (auto bad = dds::CheckState(s, s.run_id(), n, {r.recorded_steps, max_step})) {
+      r.rejects.Count(*bad);
+      return;
+    }
+    r.states[s.step()][s.agent_id()] = dds::FromWire(s);
+    RecordCompleteSteps(r);
+  });
+}
+
+// A step is complete when its tick says who was active and the states of all
+// of them are in; steps complete in order.
+void MonitorNode::RecordCompleteSteps(RunData& r) {
+  if (!r.scenario) return;
+  const std::size_t n = r.scenario->agents.size();
+  while (!r.ticks.empty()) {
+    const auto it = r.ticks.begin();
+    const std::uint64_t k = it->first;
+    auto& at = r.states[k];
+    for (std::uint32_t id : it->second) {
+      if (at.count(id) == 0) return;
+    }
+    std::vector<core::AgentState> at_k(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      at_k[i].id = i;
+      at_k[i].status = core::AgentStatus::kLost;  // not active at k: not measured
+    }
+    for (std::uint32_t id : it->second) at_k[id] = at[id];
+    recorder_->RecordSeparations(r.info.run_id, k, static_cast<double>(k) * r.scenario->dt_s,
+                                 core::RunTracker::Separations(*r.scenario, at_k));
+    r.recorded_steps = k + 1;
+    r.ticks.erase(it);
+    r.states.erase(r.states.begin(), r.states.upper_bound(k));
+  }
+}
+
+void MonitorNode::HandleEvents() {
+  event_reader_->TakeAll([&](const wire::Event& e, const SampleInfo&) {
+    RunData& r = Data(e.run_id());
+    const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
+    if (auto bad = dds::CheckEvent(e, e.run_id(), n)) {
+      r.rejects.Count(*bad);
+      return;
+    }
+    const core::Event ev = dds::FromWire(e);
+    r.events.push_back(ev);
+    recorder_->RecordEvent(e.run_id(), ev);
+    if (ev.type == core::EventType::kLost) log().warn("run {:016x}: agent {} lost", e.run_id(), ev.agent_a);
+  });
+}
+
+void MonitorNode::HandleOutcomes() {
+  outcome_reader_->TakeAll([&](const wire::Outcome& o, const SampleInfo&) {
+    RunData& r = Data(o.run_id());
+    if (auto bad = dds::CheckOutcome(o)) {
+      r.rejects.Count(*bad);
+      log().error("run {:016x}: outcome rejected ({})", o.run_id(), dds::ToString(*bad));
+      return;
+    }
+    // Events are reliable and come from the same writer participant, but on
+    // another topic: take what is there before the summary is cut.
+    HandleEvents();
+    RunSummary s;
+    s.outcome = dds::FromWire(o);
+    s.wall_time_s = o.wall_time_s();
+    s.agents_lost = o.agents_lost();
+    s.events = r.events;
+    s.rejected_samples = r.rejects.Summary();
+    recorder_->RecordSummary(o.run_id(), s);
+    log().info("run {:016x} recorded: {} steps, {} collisions, {} lost, hash {:016x}, {} separation steps -> {}",
+               o.run_id(), o.steps(), o.collisions(), o.agents_lost(), o.state_hash(), r.recorded_steps,
+               recorder_->Location(o.run_id()));
+    runs_.erase(o.run_id());
+    if (current_run_ == o.run_id()) current_run_.reset();
+  });
+}
+
+std::optional<int> MonitorNode::CheckWorld() {
+  if (tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
+  if (current_run_ && Clock::now() - last_tick_at_ > std::chrono::duration<double>(options_.world_timeout_s)) {
+    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", options_.world_timeout_s,
+                *current_run_);
+    return kExitWorldLost;
+  }
+  if (world_seen_alive_ && (tick_reader_->matched().count() == 0 || tick_reader_->alive_writers() == 0)) {
+    log().error("the world's tick writer is gone: world lost, exiting");
+    return kExitWorldLost;
+  }
+  return std::nullopt;
+}
+
+}  // namespace uavsim::monitor

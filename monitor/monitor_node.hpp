@@ -1,0 +1,84 @@
+// The monitor process: subscribes to every uavsim topic and writes the run
+// record through a RunRecorder: per-step separations (from the agents' state
+// samples and the tick's active set), every event, and the per-run summary
+// when the outcome arrives. Announces itself on uavsim/join (role monitor)
+// so the world can wait for it. Exits on the shutdown command, on a signal,
+// or by itself when the world is gone.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <spdlog/logger.h>
+
+#include "core/scenario.hpp"
+#include "dds/node_support.hpp"
+#include "dds/topics.hpp"
+#include "dds/validation.hpp"
+#include "monitor/run_recorder.hpp"
+
+namespace uavsim::monitor {
+
+struct MonitorOptions {
+  dds::NodeOptions node;
+  std::string out_dir = "out";
+  double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
+};
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;
+inline constexpr int kExitWorldLost = 3;
+
+class MonitorNode {
+ public:
+  MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder);
+  ~MonitorNode();
+  int Run();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct RunData {
+    RunInfo info;
+    std::optional<core::Scenario> scenario;
+    std::map<std::uint64_t, std::vector<std::uint32_t>> ticks;  // step -> active set
+    std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;
+    std::vector<core::Event> events;
+    dds::RejectCounter rejects;
+    std::uint64_t recorded_steps = 0;
+    bool ended = false;
+  };
+  RunData& Data(std::uint64_t run_id);
+  void HandleAssigns();
+  void HandleTicks();
+  void HandleStates();
+  void HandleEvents();
+  void HandleOutcomes();
+  void RecordCompleteSteps(RunData& r);
+  std::optional<int> CheckWorld();
+  spdlog::logger& log() { return *log_; }
+
+  MonitorOptions options_;
+  std::unique_ptr<RunRecorder> recorder_;
+  std::shared_ptr<spdlog::logger> log_;
+  dds::Wakeup wakeup_;
+  std::unique_ptr<dds::StopSignal> stop_;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::AssignReader> assign_reader_;
+  std::unique_ptr<dds::TickReader> tick_reader_;
+  std::unique_ptr<dds::StateReader> state_reader_;
+  std::unique_ptr<dds::EventReader> event_reader_;
+  std::unique_ptr<dds::OutcomeReader> outcome_reader_;
+  std::unique_ptr<dds::JoinWriter> join_writer_;
+  std::map<std::uint64_t, RunData> runs_;
+  std::optional<std::uint64_t> current_run_;
+  Clock::time_point last_tick_at_;
+  bool world_seen_alive_ = false;
+  bool shutdown_ = false;
+};
+
+}  // namespace uavsim::monitor

@@ -1,0 +1,44 @@
+// Where the monitor puts what it receives: the run record. A small interface
+// so the storage (files today, SQLite later) can change without touching the
+// DDS side. Every call must be durable when it returns (a crash of the
+// monitor loses nothing already recorded).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/run_tracker.hpp"
+
+namespace uavsim::monitor {
+
+struct RunInfo {
+  std::uint64_t run_id = 0;
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::uint32_t agents = 0;
+  std::string scenario_yaml;   // effective configuration, as assigned
+};
+
+struct RunSummary {
+  core::Outcome outcome;
+  double wall_time_s = 0.0;
+  std::uint32_t agents_lost = 0;
+  std::vector<core::Event> events;   // every event received for the run
+  std::string rejected_samples;      // validation counters ("none" if clean)
+};
+
+class RunRecorder {
+ public:
+  virtual ~RunRecorder() = default;
+  virtual void BeginRun(const RunInfo& info) = 0;
+  // Centre distance and clearance of every pair active at `step`.
+  virtual void RecordSeparations(std::uint64_t run_id, std::uint64_t step, double time_s,
+                                 const std::vector<core::PairSeparation>& pairs) = 0;
+  virtual void RecordEvent(std::uint64_t run_id, const core::Event& event) = 0;
+  virtual void RecordSummary(std::uint64_t run_id, const RunSummary& summary) = 0;
+  // Where the record of `run_id` is (for logs).
+  virtual std::string Location(std::uint64_t run_id) const = 0;
+};
+
+}  // namespace uavsim::monitor

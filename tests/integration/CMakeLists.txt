@@ -1,0 +1,37 @@
+# Integration tests: real uavsim-world / -agent / -monitor processes over
+# Fast DDS, each test on a DDS domain id of its own (201..232), every wait
+# bounded, processes stopped by PID even when a test fails.
+add_executable(integration_tests
+  process_harness.cpp
+  determinism_test.cpp
+  fault_test.cpp
+)
+target_link_libraries(integration_tests PRIVATE uavsim_launch uavsim_loader uavsim_core GTest::gtest_main
+  Threads::Threads uavsim_warnings)
+target_compile_definitions(integration_tests PRIVATE
+  UAVSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  UAVSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(integration_tests uavsim-world uavsim-agent uavsim-monitor)
+if(TARGET uavsim)
+  target_sources(integration_tests PRIVATE cli_run_test.cpp)
+  target_compile_definitions(integration_tests PRIVATE UAVSIM_CLI="$<TARGET_FILE:uavsim>")
+  add_dependencies(integration_tests uavsim)
+endif()
+# Each test has its own domain, so they may run in parallel (ctest -j).
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS integration)
+
+# The DDS boundary without a network (conversions, validation, profiles,
+# monitor JSON, /dev/shm cleaner): fast, no processes.
+add_executable(dds_boundary_test
+  dds_boundary_test.cpp
+  process_harness.cpp
+  ${PROJECT_SOURCE_DIR}/monitor/file_recorder.cpp
+)
+target_link_libraries(dds_boundary_test PRIVATE uavsim_dds uavsim_launch uavsim_core GTest::gtest_main
+  uavsim_warnings)
+target_compile_definitions(dds_boundary_test PRIVATE
+  UAVSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  UAVSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+gtest_discover_tests(dds_boundary_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS dds)

@@ -1,0 +1,90 @@
+// The distributed run (world + one process per agent + monitor, real DDS on
+// a domain of its own) gives the state hash of core::RunInProcess, bit for
+// bit, for the paper scenarios S1, S2, S3 with their default seed.
+#include <cinttypes>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "core/simulator.hpp"
+#include "loader/scenario_loader.hpp"
+#include "tests/integration/process_harness.hpp"
+
+namespace uavsim::itest {
+namespace {
+
+std::string Hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
+  return buf;
+}
+
+void ExpectSameHash(const std::string& name, int domain) {
+  const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
+  const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
+  long separation_rows = 1;  // the CSV header
+  for (const auto& step : reference.steps) {
+    separation_rows += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
+  }
+
+  Nodes nodes("determinism_" + name, domain);
+  cli::ChildProcess& monitor = nodes.StartMonitor();
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) nodes.StartAgent();
+  cli::ChildProcess& world = nodes.StartWorld(Scenario(name), {"--monitors", "1", "--join-timeout-s", "20"});
+  ASSERT_TRUE(world.WaitFor(60.0)) << "world still running after 60 s";
+  EXPECT_EQ(world.exit_code(), 0) << nodes.StderrOf(world);
+  const auto outcome = OutcomeOf(nodes.StdoutOf(world));
+  ASSERT_FALSE(outcome.empty()) << nodes.StdoutOf(world) << nodes.StderrOf(world);
+  EXPECT_EQ(outcome.at("state_hash"), Hex(reference.outcome.state_hash));
+  EXPECT_EQ(outcome.at("steps"), std::to_string(reference.outcome.steps));
+  EXPECT_EQ(outcome.at("collisions"), std::to_string(reference.outcome.collisions));
+  EXPECT_EQ(outcome.at("lost"), "0");
+
+  // Agents and monitor leave on the world's shutdown command.
+  EXPECT_TRUE(nodes.WaitAll(10.0)) << "processes still running 10 s after the world";
+  EXPECT_EQ(monitor.exit_code(), 0) << nodes.StderrOf(monitor);
+  const std::string summary = ReadFile(nodes.out_dir() + "/run-" + outcome.at("run") + "/summary.json");
+  EXPECT_NE(summary.find("\"state_hash\": \"" + Hex(reference.outcome.state_hash) + "\""), std::string::npos)
+      << summary;
+  const std::string separations = ReadFile(nodes.out_dir() + "/run-" + outcome.at("run") + "/separations.csv");
+  // One row per pair active at each step, as the reference run's states give.
+  EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
+}
+
+// Domain ids 201..232 are the integration tests' (uavsim run picks 1..200).
+TEST(DistributedDeterminism, S1IntersectionMatchesInProcess) { ExpectSameHash("s1_intersection", 201); }
+TEST(DistributedDeterminism, S2HeadOnMatchesInProcess) { ExpectSameHash("s2_head_on", 202); }
+TEST(DistributedDeterminism, S3ConcentricMatchesInProcess) { ExpectSameHash("s3_concentric", 203); }
+
+}  // namespace
+}  // namespace uavsim::itest
+
+namespace uavsim::itest {
+namespace {
+
+// Monte Carlo: the same agent processes serve several perturbed runs in a
+// row (seed, seed+1, ...), each matching the in-process run of its seed.
+TEST(DistributedDeterminism, LongLivedAgentsServePerturbedRunsInARow) {
+  const core::Scenario scenario = loader::LoadScenarioFile(Scenario("s3_concentric"));
+  Nodes nodes("determinism_montecarlo", 211);
+  nodes.StartMonitor();
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) nodes.StartAgent();
+  cli::ChildProcess& world =
+      nodes.StartWorld(Scenario("s3_concentric"), {"--monitors", "1", "--runs", "3", "--perturb", "--seed", "7"});
+  ASSERT_TRUE(world.WaitFor(60.0));
+  ASSERT_EQ(world.exit_code(), 0) << nodes.StderrOf(world);
+  const std::string out = nodes.StdoutOf(world);
+  core::RunOptions options;
+  options.keep_states = false;
+  options.perturb = true;
+  for (std::uint64_t seed = 7; seed < 10; ++seed) {
+    const auto reference = core::RunInProcess(scenario, seed, options);
+    EXPECT_NE(out.find("seed=" + std::to_string(seed) + " "), std::string::npos) << out;
+    EXPECT_NE(out.find("state_hash=" + Hex(reference.outcome.state_hash)), std::string::npos)
+        << "seed " << seed << "\n" << out;
+  }
+  EXPECT_TRUE(nodes.WaitAll(10.0));
+}
+
+}  // namespace
+}  // namespace uavsim::itest

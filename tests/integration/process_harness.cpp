@@ -1,0 +1,127 @@
+#include "tests/integration/process_harness.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace uavsim::itest {
+
+namespace fs = std::filesystem;
+
+std::string BinDir() { return UAVSIM_BIN_DIR; }
+std::string SourceDir() { return UAVSIM_SOURCE_DIR; }
+std::string Scenario(const std::string& name) { return SourceDir() + "/config/scenarios/" + name + ".yaml"; }
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool WaitForText(const std::string& path, const std::string& needle, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    if (ReadFile(path).find(needle) != std::string::npos) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+std::map<std::string, std::string> OutcomeOf(const std::string& text) {
+  std::map<std::string, std::string> kv;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("outcome ", 0) != 0) continue;
+    std::istringstream words(line);
+    std::string w;
+    while (words >> w) {
+      const auto eq = w.find('=');
+      if (eq != std::string::npos) kv[w.substr(0, eq)] = w.substr(eq + 1);
+    }
+  }
+  return kv;
+}
+
+std::vector<int> ProcessesOnDomain(int domain) {
+  std::vector<int> out;
+  const std::string needle = std::string("--domain") + '\0' + std::to_string(domain) + '\0';
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string cmd = ReadFile(e.path().string() + "/cmdline");
+    const std::string stat = ReadFile(e.path().string() + "/stat");
+    const auto close = stat.rfind(')');
+    const bool zombie = close != std::string::npos && stat.size() > close + 2 && stat[close + 2] == 'Z';
+    if (!zombie && cmd.find(needle) != std::string::npos) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+Nodes::Nodes(const std::string& test_name, int domain)
+    : dir_(std::string(UAVSIM_TEST_OUT_DIR) + "/" + test_name), domain_(domain), shm_(domain) {
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+  fs::create_directories(dir_);
+}
+
+Nodes::~Nodes() {
+  std::vector<pid_t> pids;
+  for (auto& p : procs_) {
+    p->Stop(2.0);
+    pids.push_back(p->pid());
+  }
+  shm_.Clean(pids);
+}
+
+cli::ChildProcess& Nodes::Start(const std::string& name, const std::string& exe, std::vector<std::string> args) {
+  const std::string stem = dir_ + "/" + name + "-" + std::to_string(procs_.size());
+  procs_.push_back(std::make_unique<cli::ChildProcess>(name, BinDir() + "/" + exe, args, false, stem + ".out",
+                                                       stem + ".err"));
+  stem_[procs_.back().get()] = stem;
+  return *procs_.back();
+}
+
+cli::ChildProcess& Nodes::StartMonitor(const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"--domain", std::to_string(domain_), "--out", out_dir(), "--log-level", "info"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return Start("monitor", "uavsim-monitor", args);
+}
+
+cli::ChildProcess& Nodes::StartAgent(const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"--domain", std::to_string(domain_), "--log-level", "info"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return Start("agent", "uavsim-agent", args);
+}
+
+cli::ChildProcess& Nodes::StartWorld(const std::string& scenario, const std::vector<std::string>& extra) {
+  std::vector<std::string> args{scenario, "--domain", std::to_string(domain_), "--log-level", "info"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return Start("world", "uavsim-world", args);
+}
+
+std::string Nodes::StdoutOf(const cli::ChildProcess& p) const { return ReadFile(stem_.at(&p) + ".out"); }
+std::string Nodes::StderrOf(const cli::ChildProcess& p) const { return ReadFile(stem_.at(&p) + ".err"); }
+
+std::vector<cli::ChildProcess*> Nodes::agents() {
+  std::vector<cli::ChildProcess*> out;
+  for (auto& p : procs_) {
+    if (p->name() == "agent") out.push_back(p.get());
+  }
+  return out;
+}
+
+bool Nodes::WaitAll(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (auto& p : procs_) {
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (!p->WaitFor(left > 0 ? left : 0)) return false;
+  }
+  return true;
+}
+
+}  // namespace uavsim::itest

@@ -1,0 +1,60 @@
+// Helpers of the integration tests: start uavsim-world / -agent / -monitor
+// as real processes on a test's own DDS domain, with their output in a
+// per-test directory; bounded waits; clean-up by PID (the ChildProcess
+// destructor stops whatever is still running, even when a test fails) and of
+// the /dev/shm files the test's processes left.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/child_process.hpp"
+#include "cli/shm_cleanup.hpp"
+
+namespace uavsim::itest {
+
+std::string BinDir();       // where the node executables are
+std::string SourceDir();    // the source tree (scenarios, profiles)
+std::string Scenario(const std::string& name);  // config/scenarios/<name>.yaml
+
+std::string ReadFile(const std::string& path);
+// Polls `path` until it contains `needle` or `timeout_s` passes.
+bool WaitForText(const std::string& path, const std::string& needle, double timeout_s);
+// key=value pairs of the world's "outcome ..." line in `text`, empty if none.
+std::map<std::string, std::string> OutcomeOf(const std::string& text);
+// PIDs of live processes whose command line has "--domain <domain>".
+std::vector<int> ProcessesOnDomain(int domain);
+
+class Nodes {
+ public:
+  // `test_name` names the output directory under the build tree.
+  Nodes(const std::string& test_name, int domain);
+  ~Nodes();
+
+  cli::ChildProcess& StartMonitor(const std::vector<std::string>& extra = {});
+  cli::ChildProcess& StartAgent(const std::vector<std::string>& extra = {});
+  cli::ChildProcess& StartWorld(const std::string& scenario, const std::vector<std::string>& extra = {});
+
+  const std::string& dir() const { return dir_; }
+  std::string out_dir() const { return dir_ + "/record"; }
+  std::string StdoutOf(const cli::ChildProcess& p) const;
+  std::string StderrOf(const cli::ChildProcess& p) const;
+  std::vector<cli::ChildProcess*> agents();
+  // Waits for every process to exit within `timeout_s`; true if all did.
+  bool WaitAll(double timeout_s);
+  int domain() const { return domain_; }
+
+ private:
+  cli::ChildProcess& Start(const std::string& name, const std::string& exe, std::vector<std::string> args);
+  std::string dir_;
+  int domain_;
+  cli::ShmCleaner shm_;
+  std::vector<std::unique_ptr<cli::ChildProcess>> procs_;
+  std::map<const cli::ChildProcess*, std::string> stem_;
+};
+
+}  // namespace uavsim::itest

@@ -1,0 +1,141 @@
+// WorldNode::RunOnce: one lockstep run over DDS, step for step the protocol
+// of core::RunInProcess (core/simulator.hpp).
+#include <cinttypes>
+#include <cstdio>
+#include <random>
+
+#include "core/simulator.hpp"
+#include "dds/conversions.hpp"
+#include "world/world_node.hpp"
+
+namespace uavsim::world {
+
+namespace {
+
+std::chrono::steady_clock::duration Secs(double s) {
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+}
+
+std::uint64_t NewRunId() {
+  std::random_device rd;
+  std::uint64_t id = 0;
+  while (id == 0) id = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
+  return id;
+}
+
+}  // namespace
+
+int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
+  const std::uint64_t run_id = NewRunId();
+  const std::uint32_t n = static_cast<std::uint32_t>(scenario_.agents.size());
+  const std::vector<std::uint32_t> plan = PlanSlots(agents, n, log());
+  slot_prefix_.assign(n, std::string());
+  // Every state writer should reach: each agent's reader (its own included:
+  // Fast DDS matches endpoints of one participant), the world, the monitors.
+  const std::uint32_t readers_expected = n + 1 + options_.monitors;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    slot_prefix_[plan[i]] = agents[i].prefix;
+    wire::Assign a;
+    a.instance_id(agents[i].instance_id);
+    a.run_id(run_id);
+    a.slot(plan[i]);
+    a.seed(seed);
+    a.perturb(options_.perturb);
+    a.scenario_yaml(scenario_yaml_);
+    a.agent_count(n);
+    a.state_readers_expected(readers_expected);
+    assign_writer_->Write(a);
+    admission_.MarkBusy(agents[i].instance_id);
+    log().info("run {:016x}: slot {} ('{}') -> {}", run_id, plan[i], scenario_.agents[plan[i]].name,
+               agents[i].instance_id);
+  }
+
+  const std::vector<core::AgentState> initial = core::InitialStates(scenario_, seed, options_.perturb);
+  core::Lockstep lockstep(scenario_, seed, initial);
+  std::vector<core::AgentState> got;
+  std::vector<std::uint32_t> missing;
+  std::vector<double> compute_s(n, 0.0);
+  std::uint32_t lost = 0;
+  bool interrupted = false;
+
+  // State 0 is each agent's "ready": its initial state, which must be ours
+  // bit for bit (same scenario text, same seed).
+  std::vector<std::uint32_t> all(n);
+  for (std::uint32_t i = 0; i < n; ++i) all[i] = i;
+  if (!Collect(run_id, 0, all, Clock::now() + Secs(options_.start_timeout_s), got, missing, compute_s)) {
+    interrupted = true;
+  }
+  for (const auto& s : got) {
+    if (s != initial[s.id]) {
+      log().error("agent {} started from a state different from the world's: the scenario YAML does not "
+                  "round-trip exactly; run aborted", s.id);
+      lockstep.Abort();
+      PublishTick(run_id, 0, 0.0, {}, wire::TICK_END);
+      return kExitStartFailed;
+    }
+  }
+  for (std::uint32_t id : missing) {
+    log().error("agent {} sent no state 0 within {:.1f} s", id, options_.start_timeout_s);
+    PublishEvents(run_id, {lockstep.MarkLost(id)});
+    ++lost;
+  }
+  log().info("run {:016x} started: seed {}, {} agents", run_id, seed, n - missing.size());
+
+  const auto wall_start = Clock::now();
+  const double tick_period_s = scenario_.dt_s / options_.speed;
+  while (!lockstep.finished() && !interrupted) {
+    const std::uint64_t k = lockstep.step();
+    const std::vector<std::uint32_t> active = lockstep.Active();
+    if (options_.realtime) {
+      const auto due = wall_start + Secs(static_cast<double>(k) * tick_period_s);
+      while (Clock::now() < due && !stop_->requested()) wakeup_.WaitUntil(due);
+    }
+    PublishTick(run_id, k, lockstep.time_s(), active, wire::TICK_STEP);
+    if (!Collect(run_id, k + 1, active, Clock::now() + Secs(options_.lost_deadline_s), got, missing, compute_s)) {
+      interrupted = true;
+      break;
+    }
+    for (std::uint32_t id : missing) {
+      PublishEvents(run_id, {lockstep.MarkLost(id)});
+      ++lost;
+    }
+    if (log().should_log(spdlog::level::trace)) {
+      for (const auto& s : got) {
+        log().trace("state k={} id={} x={:a} y={:a} z={:a} st={}", k + 1, s.id, s.position_enu_m.x(),
+                    s.position_enu_m.y(), s.position_enu_m.z(), static_cast<int>(s.status));
+      }
+    }
+    PublishEvents(run_id, lockstep.Complete(got));
+    Progress(lockstep.step(), false);
+  }
+  if (interrupted) {
+    log().warn("interrupted by signal {}: aborting the run", stop_->signal());
+    lockstep.Abort();
+  }
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  const core::Outcome outcome = lockstep.Finish();
+  Progress(lockstep.step(), true);
+  PublishTick(run_id, lockstep.step(), lockstep.time_s(), lockstep.Active(), wire::TICK_END);
+  core::Event ended;
+  ended.type = core::EventType::kRunEnded;
+  ended.step = lockstep.step();
+  ended.time_s = lockstep.time_s();
+  PublishEvents(run_id, {ended});
+  outcome_writer_->Write(dds::ToWire(outcome, run_id, wall_s, lost));
+
+  const double steps_per_s = wall_s > 0 ? static_cast<double>(outcome.steps) / wall_s : 0.0;
+  log().info("run {:016x} ended ({}): {} steps, {:.2f} s simulated, {} collisions, way-points {}/{}, "
+             "{} lost, state hash {:016x}, {:.3f} s wall ({:.0f} steps/s)",
+             run_id, core::ToString(outcome.end_reason), outcome.steps, outcome.duration_s, outcome.collisions,
+             outcome.waypoints_reached, outcome.waypoints_total, lost, outcome.state_hash, wall_s, steps_per_s);
+  std::printf("outcome run=%016" PRIx64 " scenario=%s seed=%" PRIu64 " steps=%" PRIu64
+              " duration_s=%.3f collisions=%u waypoints=%u/%u lost=%u end=%s state_hash=%016" PRIx64
+              " wall_s=%.3f steps_per_s=%.1f\n",
+              run_id, outcome.scenario.c_str(), seed, outcome.steps, outcome.duration_s, outcome.collisions,
+              outcome.waypoints_reached, outcome.waypoints_total, lost, core::ToString(outcome.end_reason),
+              outcome.state_hash, wall_s, steps_per_s);
+  std::fflush(stdout);
+  return interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace uavsim::world
