@@ -1,8 +1,9 @@
 // Every tunable of the algorithm, with the defaults of the project's own
 // "interval" mode. Each open choice of the paper (ALGORITHM.md) is a named
 // option here; PresetConfig() gives the four modes the Monte-Carlo study
-// compares. Units are in the member names. Validation of ranges happens in
-// ValidateConfig (core/scenario.hpp) and in the YAML loader.
+// compares. Units are in the member names. The YAML loader checks the
+// ranges of these values; ValidateScenario (core/scenario.hpp) the rules
+// of a scenario as a whole.
 #pragma once
 
 #include <optional>
