@@ -37,7 +37,9 @@ TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
   victim->Signal(SIGKILL);
   ASSERT_TRUE(WaitForText(world_err, "declared lost", 5.0)) << nodes.StderrOf(world);
   const double detect_s = SecondsSince(killed_at);
-  EXPECT_LE(detect_s, 2.0 + 0.5) << "lost after " << detect_s << " s";
+  // Deadline 2 s; 1 s of slack for log polling and scheduling on a loaded
+  // 2-core CI machine (the participant lease, 5 s, would fail this).
+  EXPECT_LE(detect_s, 2.0 + 1.0) << "lost after " << detect_s << " s";
   std::printf("[ info     ] agent declared lost %.3f s after SIGKILL\n", detect_s);
 
   ASSERT_TRUE(world.WaitFor(30.0));
