@@ -9,7 +9,7 @@
 #   STEPS      lockstep steps per run (default 2000)
 #   REPEATS    runs per N (default 3)
 # Environment: NS="2 4 8 16" agent counts; MONITOR=0 to run without the monitor;
-# DOMAIN_BASE (default 220) first DDS domain id used.
+# DOMAIN_BASE (default 100, outside the tests' domains 180..232) first DDS domain id used.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,7 +18,7 @@ STEPS=${2:-2000}
 REPEATS=${3:-3}
 NS=${NS:-"2 4 8 16"}
 MONITOR=${MONITOR:-1}
-DOMAIN_BASE=${DOMAIN_BASE:-220}
+DOMAIN_BASE=${DOMAIN_BASE:-100}
 BIN=$BUILD/bin
 UAVSIM=${UAVSIM:-$BUILD/cli/uavsim}
 WORK=$(mktemp -d /tmp/uavsim_bench.XXXXXX)

@@ -134,8 +134,12 @@ int RunDistributed(const RunDistributedArgs& args) {
                static_cast<unsigned long long>(seed), n, domain, args.realtime ? "real time" : "fast");
 
   std::vector<std::unique_ptr<ChildProcess>> children;
-  children.push_back(std::make_unique<ChildProcess>(
-      "monitor", bin + "/uavsim-monitor", std::vector<std::string>{"--domain", d, "--out", args.out_dir, "--log-level", level}));
+  std::vector<std::string> monitor_args{"--domain", d, "--out", args.out_dir, "--log-level", level};
+  if (!args.record_path.empty()) {
+    monitor_args.push_back("--record");
+    monitor_args.push_back(args.record_path);
+  }
+  children.push_back(std::make_unique<ChildProcess>("monitor", bin + "/uavsim-monitor", monitor_args));
   for (std::uint32_t i = 0; i < n; ++i) {
     children.push_back(std::make_unique<ChildProcess>(
         "agent", bin + "/uavsim-agent", std::vector<std::string>{"--domain", d, "--log-level", level}));
@@ -224,7 +228,11 @@ int RunDistributed(const RunDistributedArgs& args) {
                 kv["collisions"].c_str(), kv["waypoints"].c_str(), kv["lost"].c_str(), kv["end"].c_str());
     std::printf("state hash: %s\n", kv["state_hash"].c_str());
     std::printf("wall time: %s s (%s steps/s)\n", kv["wall_s"].c_str(), kv["steps_per_s"].c_str());
-    std::printf("record: %s/run-%s/summary.json\n", args.out_dir.c_str(), kv["run"].c_str());
+    if (args.record_path.empty()) {
+      std::printf("record: %s/run-%s/summary.json\n", args.out_dir.c_str(), kv["run"].c_str());
+    } else {
+      std::printf("record: %s\n", args.record_path.c_str());
+    }
   } else if (rc == 0) {
     std::fprintf(stderr, "uavsim: the world exited without an outcome\n");
     rc = 1;

@@ -1,7 +1,7 @@
 // uavsim: the command-line front end. Subcommands:
 //   run SCENARIO [--in-process] [--seed N]   run one scenario
 //   validate SCENARIO...                     check scenario files
-//   run --in-process SCENARIO --record FILE.db   also write the run record
+//   run [--in-process] SCENARIO --record FILE.db   also write the run record
 //   check RECORD CHECKS.yaml | report RECORD -o DIR | export RECORD --csv DIR
 // Exit codes: 0 success, 1 run failure, 2 bad input or usage.
 #include <cstdio>
@@ -102,7 +102,14 @@ int main(int argc, char** argv) {
     if (*run) {
 #ifdef UAVSIM_WITH_DDS
       if (!in_process) {
+        if (perturb) {
+          // Not silently ignored: the distributed path has no perturbation
+          // switch yet.
+          std::cerr << "uavsim run: --perturb is only available with --in-process\n";
+          return 2;
+        }
         dds_args.scenario_path = run_path;
+        dds_args.record_path = record_path;  // the monitor writes the run record
         return cli::RunDistributed(dds_args);
       }
       seed = dds_args.seed;

@@ -3,6 +3,9 @@ add_executable(uavsim-monitor
   main.cpp
   monitor_node.cpp
   file_recorder.cpp
+  db_recorder.cpp
 )
-target_link_libraries(uavsim-monitor PRIVATE uavsim_dds uavsim_loader uavsim_core uavsim_warnings)
+target_link_libraries(uavsim-monitor PRIVATE uavsim_dds uavsim_loader uavsim_record uavsim_core uavsim_warnings)
+target_compile_definitions(uavsim-monitor PRIVATE UAVSIM_VERSION="${PROJECT_VERSION}"
+  UAVSIM_GIT_REVISION="${UAVSIM_GIT_REVISION}")
 set_target_properties(uavsim-monitor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

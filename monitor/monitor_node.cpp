@@ -43,7 +43,8 @@ int MonitorNode::Run() {
   j.requested_slot(-1);
   j.idle(true);
   join_writer_->Write(j);
-  log().info("recording domain {} into {}", options_.node.domain_id, options_.out_dir);
+  log().info("recording domain {} into {}", options_.node.domain_id,
+             options_.record_path.empty() ? options_.out_dir : options_.record_path);
   while (!shutdown_) {
     if (stop_->requested()) {
       log().info("signal {}: exiting", stop_->signal());
@@ -63,6 +64,14 @@ int MonitorNode::Run() {
     state_reader_->WakeWhenUnread(batch);
     if (state_reader_->unread() >= batch) continue;
     wakeup_.WaitFor(std::chrono::milliseconds(100));
+  }
+  // States may still be on their way when the shutdown comes: give the
+  // recorder a moment to complete the runs whose outcome it has.
+  const auto drain_until = Clock::now() + std::chrono::seconds(2);
+  while (recorder_->Busy() && Clock::now() < drain_until && !stop_->requested()) {
+    HandleStates();
+    HandleEvents();
+    if (recorder_->Busy()) wakeup_.WaitFor(std::chrono::milliseconds(20));
   }
   log().info("shutdown command: exiting");
   return kExitOk;
@@ -91,6 +100,7 @@ void MonitorNode::HandleAssigns() {
     r.info.seed = a.seed();
     r.info.agents = a.agent_count();
     r.info.scenario_yaml = a.scenario_yaml();
+    r.info.perturb = a.perturb();
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
     last_tick_at_ = Clock::now();
@@ -124,6 +134,11 @@ void MonitorNode::HandleStates() {
     const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
     // Steps already recorded are stale; nothing runs further than the step limit.
     const std::uint64_t max_step = r.scenario ? r.scenario->StepCount() : ~0ULL;
+    // The recorder gets every valid state, also those the separations no
+    // longer need (an agent's last state after it arrived).
+    if (!dds::CheckState(s, s.run_id(), n, {0, max_step})) {
+      recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s());
+    }
     if (auto bad = dds::CheckState(s, s.run_id(), n, {r.recorded_steps, max_step})) {
       r.rejects.Count(*bad);
       return;

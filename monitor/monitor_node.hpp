@@ -27,6 +27,7 @@ namespace uavsim::monitor {
 struct MonitorOptions {
   dds::NodeOptions node;
   std::string out_dir = "out";
+  std::string record_path;       // SQLite run record (--record); empty = files under out_dir
   double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
 };
 

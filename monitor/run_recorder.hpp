@@ -1,6 +1,6 @@
 // Where the monitor puts what it receives: the run record. A small interface
-// so the storage (files today, SQLite later) can change without touching the
-// DDS side. Every call must be durable when it returns (a crash of the
+// so the storage (files: FileRecorder; SQLite: DbRecorder) can change without
+// touching the DDS side. Every call must be durable when it returns (a crash of the
 // monitor loses nothing already recorded).
 #pragma once
 
@@ -18,6 +18,7 @@ struct RunInfo {
   std::uint64_t seed = 0;
   std::uint32_t agents = 0;
   std::string scenario_yaml;   // effective configuration, as assigned
+  bool perturb = false;        // initial states perturbed from the seed
 };
 
 struct RunSummary {
@@ -36,9 +37,16 @@ class RunRecorder {
   virtual void RecordSeparations(std::uint64_t run_id, std::uint64_t step, double time_s,
                                  const std::vector<core::PairSeparation>& pairs) = 0;
   virtual void RecordEvent(std::uint64_t run_id, const core::Event& event) = 0;
+  // Every validated state sample (an agent's state at `step`, with the time
+  // its step step-1 -> step took), for recorders that keep the states.
+  virtual void RecordState(std::uint64_t /*run_id*/, std::uint64_t /*step*/, const core::AgentState& /*state*/,
+                           double /*compute_time_s*/) {}
   virtual void RecordSummary(std::uint64_t run_id, const RunSummary& summary) = 0;
   // Where the record of `run_id` is (for logs).
   virtual std::string Location(std::uint64_t run_id) const = 0;
+  // True while a run's summary came but some of its states are still due
+  // (the monitor keeps reading for a moment before it exits).
+  virtual bool Busy() const { return false; }
 };
 
 }  // namespace uavsim::monitor

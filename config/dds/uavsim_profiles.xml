@@ -82,11 +82,13 @@
       </qos>
     </data_reader>
 
-    <!-- tick: world -> all. Lockstep means at most one tick is in flight; the
-         1 s writer liveliness lets agents notice a killed world quickly. -->
+    <!-- tick: world -> all. Lockstep means at most one tick is in flight for
+         the agents, but the monitor may fall behind a fast run: depth 256
+         lets the 0.1 s heartbeat repair a lost delivery to it. The 1 s
+         writer liveliness lets agents notice a killed world quickly. -->
     <data_writer profile_name="uavsim.tick.writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -119,15 +121,18 @@
       </qos>
     </data_reader>
 
-    <!-- state: agent -> all, keyed by agent id. At most states k and k+1 of
-         an agent are unconsumed (lockstep); depth 8 leaves margin, and
-         TRANSIENT_LOCAL hands a late-matched reader the recent samples. -->
+    <!-- state: agent -> all, keyed by agent id. The world and the agents
+         consume states k and k+1 only (lockstep), but the monitor records
+         every state and may fall behind a fast run (a preempted process, a
+         delivery lost and repaired by the 0.1 s heartbeat, i.e. ~150 steps
+         of a fast run): depth 256 keeps what it has not acknowledged yet,
+         and TRANSIENT_LOCAL hands a late-matched reader the recent samples. -->
     <data_writer profile_name="uavsim.state.writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>2048</max_samples><max_instances>256</max_instances>
-          <max_samples_per_instance>8</max_samples_per_instance>
+          <max_samples>65536</max_samples><max_instances>256</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -149,10 +154,10 @@
     </data_writer>
     <data_reader profile_name="uavsim.state.reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>4096</max_samples><max_instances>256</max_instances>
-          <max_samples_per_instance>16</max_samples_per_instance>
+          <max_samples>65536</max_samples><max_instances>256</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -1,5 +1,5 @@
 # Integration tests: real uavsim-world / -agent / -monitor processes over
-# Fast DDS, each test on a DDS domain id of its own (201..232), every wait
+# Fast DDS, each test on a DDS domain id of its own (180..183, 201..232), every wait
 # bounded, processes stopped by PID even when a test fails.
 add_executable(integration_tests
   process_harness.cpp
@@ -20,6 +20,30 @@ if(TARGET uavsim)
 endif()
 # Each test has its own domain, so they may run in parallel (ctest -j).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS integration)
+
+# The monitor's SQLite run record (`uavsim run SCENARIO --record DB`) of the
+# paper's scenarios, seed 1, checked against config/checks/ like the
+# in-process record (tests/integration_record/): domains 180..182.
+if(TARGET uavsim)
+  set(dds_record_domain 180)
+  foreach(s s1_intersection s2_head_on s3_concentric)
+    add_test(NAME dds_record_check_${s} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_record_test.sh
+      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/${s}.yaml
+      ${PROJECT_SOURCE_DIR}/config/checks/${s}.yaml ${dds_record_domain}
+      ${CMAKE_CURRENT_BINARY_DIR}/dds_record_${s}.db ${CMAKE_CURRENT_BINARY_DIR}/out/dds_record_${s})
+    set_tests_properties(dds_record_check_${s} PROPERTIES TIMEOUT 120 LABELS integration)
+    math(EXPR dds_record_domain "${dds_record_domain} + 1")
+  endforeach()
+endif()
+
+# A monitor killed with SIGKILL mid-run leaves a valid record with every
+# committed step (domain 183).
+if(TARGET uavsim)
+  add_test(NAME dds_record_monitor_killed COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_monitor_kill_test.sh
+    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml 183
+    ${CMAKE_CURRENT_BINARY_DIR}/dds_monitor_killed.db ${CMAKE_CURRENT_BINARY_DIR}/out/dds_monitor_killed 3)
+  set_tests_properties(dds_record_monitor_killed PROPERTIES TIMEOUT 150 LABELS integration)
+endif()
 
 # The DDS boundary without a network (conversions, validation, profiles,
 # monitor JSON, /dev/shm cleaner): fast, no processes.

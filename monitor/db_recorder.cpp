@@ -1,0 +1,158 @@
+#include "monitor/db_recorder.hpp"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+
+#include "loader/scenario_loader.hpp"
+
+namespace uavsim::monitor {
+
+namespace {
+
+record::WriterOptions Options() {
+  record::WriterOptions o;
+  o.created_by = std::string("uavsim-monitor ") + UAVSIM_VERSION + " (" + UAVSIM_GIT_REVISION + ")";
+  return o;
+}
+
+std::string Hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
+  return buf;
+}
+
+}  // namespace
+
+DbRecorder::DbRecorder(const std::string& path) : writer_(path, Options()) {}
+
+DbRecorder::~DbRecorder() {
+  // Outcomes whose last states never came: write them anyway (the record's
+  // gaps/hash then fail `uavsim check`, which is the truth).
+  for (auto& [id, r] : runs_) {
+    if (!r.outcome) continue;
+    try {
+      writer_.EndRun(r.record_id, *r.outcome);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "uavsim-monitor: run %s: %s\n", Hex(id).c_str(), e.what());
+    }
+  }
+}
+
+void DbRecorder::BeginRun(const RunInfo& info) {
+  Run& r = runs_[info.run_id];
+  if (r.scenario) return;
+  r.scenario = loader::LoadScenarioText(info.scenario_yaml, "run " + Hex(info.run_id));
+  record::RunInfo ri;
+  ri.config_yaml = loader::ScenarioToYaml(*r.scenario);
+  ri.seed = info.seed;
+  ri.perturbed = info.perturb;
+  ri.source = "distributed";
+  ri.source_run_id = Hex(info.run_id);
+  ri.software_version = UAVSIM_VERSION;
+  ri.git_revision = UAVSIM_GIT_REVISION;
+  r.record_id = writer_.BeginRun(*r.scenario, ri);
+  // Step 0: the initial states every agent must start from (the world
+  // checks each agent's state 0 against them bit for bit).
+  r.current = core::InitialStates(*r.scenario, info.seed, info.perturb);
+  WriteStep(r, core::StepRecord{0, r.current, {}, std::vector<double>(r.current.size(), 0.0)});
+  WriteCompleteSteps(info.run_id, r);
+}
+
+void DbRecorder::RecordSeparations(std::uint64_t, std::uint64_t, double, const std::vector<core::PairSeparation>&) {
+  // The writer computes the separations of every step it is given.
+}
+
+void DbRecorder::RecordEvent(std::uint64_t run_id, const core::Event& event) {
+  Run& r = runs_[run_id];
+  if (event.type == core::EventType::kLost) r.lost[event.agent_a] = event.step;
+  // Like the in-process record: the end of the run is the runs row, not an
+  // event.
+  if (r.scenario && event.type != core::EventType::kRunEnded) writer_.AddEvents(r.record_id, {event});
+  WriteCompleteSteps(run_id, r);
+}
+
+void DbRecorder::RecordState(std::uint64_t run_id, std::uint64_t step, const core::AgentState& state,
+                             double compute_time_s) {
+  if (step == 0) return;  // step 0 is written at BeginRun
+  Run& r = runs_[run_id];
+  if (r.scenario && step < r.next_step) return;
+  r.states[step][state.id] = Sample{state, compute_time_s};
+  WriteCompleteSteps(run_id, r);
+}
+
+// Step k+1 is complete when, for every agent active at k, its state k+1 or
+// its `lost` event at k or before is in.
+void DbRecorder::WriteCompleteSteps(std::uint64_t run_id, Run& r) {
+  if (!r.scenario) return;
+  const std::size_t n = r.current.size();
+  while (!r.outcome || r.next_step <= r.outcome->steps) {
+    const std::uint64_t k = r.next_step - 1;
+    const auto lost_at = [&](std::uint32_t id) {
+      const auto it = r.lost.find(id);
+      return it != r.lost.end() && it->second <= k;
+    };
+    const auto at_it = r.states.find(k + 1);
+    bool complete = std::any_of(r.current.begin(), r.current.end(), [](const auto& s) { return s.IsActive(); });
+    for (std::uint32_t id = 0; id < n && complete; ++id) {
+      const bool got = at_it != r.states.end() && at_it->second.count(id) > 0;
+      if (r.current[id].IsActive() && !got && !lost_at(id)) complete = false;
+    }
+    if (!complete) break;
+    core::StepRecord rec{k + 1, r.current, {}, std::vector<double>(n, 0.0)};
+    for (std::uint32_t id = 0; id < n; ++id) {
+      if (!r.current[id].IsActive()) continue;  // arrived or lost: carried unchanged
+      if (lost_at(id)) {
+        rec.states[id].status = core::AgentStatus::kLost;  // as core::Lockstep::MarkLost
+      } else {
+        const Sample& s = at_it->second.at(id);
+        rec.states[id] = s.state;
+        rec.compute_us[id] = s.compute_time_s * 1e6;
+      }
+    }
+    r.states.erase(r.states.begin(), r.states.upper_bound(k + 1));
+    WriteStep(r, rec);
+  }
+  FinishIfDone(run_id, r);
+}
+
+void DbRecorder::WriteStep(Run& r, const core::StepRecord& rec) {
+  writer_.AddStep(r.record_id, rec);
+  r.hasher.Add(rec.step, rec.states);
+  r.current = rec.states;
+  r.next_step = rec.step + 1;
+}
+
+void DbRecorder::RecordSummary(std::uint64_t run_id, const RunSummary& summary) {
+  Run& r = runs_[run_id];
+  if (!r.scenario) {
+    std::fprintf(stderr, "uavsim-monitor: run %s: outcome of a run never assigned: not recorded\n",
+                 Hex(run_id).c_str());
+    runs_.erase(run_id);
+    return;
+  }
+  r.outcome = summary.outcome;
+  WriteCompleteSteps(run_id, r);
+}
+
+void DbRecorder::FinishIfDone(std::uint64_t run_id, Run& r) {
+  if (!r.outcome || r.next_step <= r.outcome->steps) return;
+  if (r.hasher.value() != r.outcome->state_hash) {
+    std::fprintf(stderr, "uavsim-monitor: run %s: the recorded states hash to %s, the run's state hash is %s\n",
+                 Hex(run_id).c_str(), Hex(r.hasher.value()).c_str(), Hex(r.outcome->state_hash).c_str());
+  }
+  writer_.EndRun(r.record_id, *r.outcome);
+  runs_.erase(run_id);
+}
+
+std::string DbRecorder::Location(std::uint64_t run_id) const {
+  const auto it = runs_.find(run_id);
+  if (it == runs_.end() || !it->second.scenario) return writer_.path();
+  return writer_.path() + " (run " + std::to_string(it->second.record_id) + ")";
+}
+
+bool DbRecorder::Busy() const {
+  return std::any_of(runs_.begin(), runs_.end(), [](const auto& kv) { return kv.second.outcome.has_value(); });
+}
+
+}  // namespace uavsim::monitor
