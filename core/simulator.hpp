@@ -68,7 +68,6 @@ class Lockstep {
   void Abort() { finished_ = true; aborted_ = true; }
 
   Outcome Finish() const;
-  const RunTracker& tracker() const { return tracker_; }
 
  private:
   const Scenario& scenario_;
