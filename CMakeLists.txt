@@ -13,6 +13,12 @@ option(UAVSIM_BUILD_TESTS "Build the tests" ON)
 option(UAVSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(UAVSIM_BUILD_DDS "Build the distributed processes (Fast DDS)" ON)
 
+# Rebuilds are faster with ccache when it is installed; it is optional.
+find_program(UAVSIM_CCACHE ccache)
+if(UAVSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${UAVSIM_CCACHE})
+endif()
+
 # Project-wide warnings; generated code gets its own target without them.
 add_library(uavsim_warnings INTERFACE)
 target_compile_options(uavsim_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -31,7 +31,7 @@ AgentNode::AgentNode(AgentOptions options) : options_(std::move(options)) {
   const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
   dds::LoadProfiles(profiles);
   log().debug("profiles {}", profiles);
-  participant_ = std::make_unique<dds::Participant>(options_.node.domain_id, log_->name(), *log_);
+  participant_ = std::make_unique<dds::Participant>(options_.node, log_->name(), *log_);
   // Readers first: by the time the world sees our join, they exist.
   assign_reader_ = std::make_unique<dds::AssignReader>(*participant_, dds::kAssignTopic, &wakeup_);
   tick_reader_ = std::make_unique<dds::TickReader>(*participant_, dds::kTickTopic, &wakeup_);

@@ -81,6 +81,7 @@ std::string Fixed(double v) {
 }  // namespace
 
 void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
+  dds::AddSharedNodeOptions(run_cmd, args.node);
   run_cmd.add_option("--seed", args.seed, "Run seed (default: the scenario's seed)");
   run_cmd.add_option("--domain", args.domain_id, "DDS domain id of the run's processes (default: from the pid, 1..200)")
       ->check(CLI::Range(0, 232));
@@ -134,15 +135,20 @@ int RunDistributed(const RunDistributedArgs& args) {
                static_cast<unsigned long long>(seed), n, domain, args.realtime ? "real time" : "fast");
 
   std::vector<std::unique_ptr<ChildProcess>> children;
+  const std::vector<std::string> node_args = dds::ForwardedNodeArgs(args.node);
+  const auto with_node_args = [&node_args](std::vector<std::string> a) {
+    a.insert(a.end(), node_args.begin(), node_args.end());
+    return a;
+  };
   std::vector<std::string> monitor_args{"--domain", d, "--out", args.out_dir, "--log-level", level};
   if (!args.record_path.empty()) {
     monitor_args.push_back("--record");
     monitor_args.push_back(args.record_path);
   }
-  children.push_back(std::make_unique<ChildProcess>("monitor", bin + "/uavsim-monitor", monitor_args));
+  children.push_back(std::make_unique<ChildProcess>("monitor", bin + "/uavsim-monitor", with_node_args(monitor_args)));
   for (std::uint32_t i = 0; i < n; ++i) {
     children.push_back(std::make_unique<ChildProcess>(
-        "agent", bin + "/uavsim-agent", std::vector<std::string>{"--domain", d, "--log-level", level}));
+        "agent", bin + "/uavsim-agent", with_node_args({"--domain", d, "--log-level", level})));
   }
   std::vector<std::string> world_args{args.scenario_path, "--domain", d, "--seed", std::to_string(seed),
                                       "--agents", std::to_string(n), "--monitors", "1",
@@ -150,7 +156,8 @@ int RunDistributed(const RunDistributedArgs& args) {
                                       "--join-timeout-s", Fixed(args.join_timeout_s),
                                       "--lost-deadline-s", Fixed(args.lost_deadline_s), "--progress",
                                       "--log-level", level};
-  children.push_back(std::make_unique<ChildProcess>("world", bin + "/uavsim-world", world_args, true));
+  children.push_back(
+      std::make_unique<ChildProcess>("world", bin + "/uavsim-world", with_node_args(world_args), true));
   ChildProcess& world = *children.back();
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;

@@ -13,6 +13,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dds/node_options.hpp"
+
 namespace uavsim::cli {
 
 struct RunDistributedArgs {
@@ -28,6 +30,7 @@ struct RunDistributedArgs {
   double join_timeout_s = 30.0;            // --join-timeout-s
   double lost_deadline_s = 2.0;            // --lost-deadline-s
   double grace_s = 3.0;                    // SIGTERM -> SIGKILL grace period
+  dds::NodeOptions node;                   // --profiles, ...: forwarded to every child
 };
 
 // Adds --seed, --domain, --agents, --realtime, --speed, --out, -v,

@@ -64,10 +64,7 @@ void AddNodeOptions(CLI::App& app, NodeOptions& options) {
   app.add_option("--domain", options.domain_id, "DDS domain id")
       ->required()
       ->check(CLI::Range(0, kMaxDomainId));
-  app.add_option("--profiles", options.profiles,
-                 "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or "
-                 "source config/dds/uavsim_profiles.xml)")
-      ->check(CLI::ExistingFile);
+  AddSharedNodeOptions(app, options);
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error|critical|off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
 }

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/logger.h>
 
+#include "dds/node_options.hpp"
 #include "dds/wakeup.hpp"
 
 namespace uavsim::dds {
@@ -36,12 +37,7 @@ std::string HostName();
 // "<host>/<pid>/<8 random hex digits>": unique across processes and restarts.
 std::string MakeInstanceId();
 
-// Options shared by all processes.
-struct NodeOptions {
-  int domain_id = 0;
-  std::string profiles;           // XML profiles file ("" = resolve)
-  std::string log_level = "info";
-};
+// Adds the options of NodeOptions (node_options.hpp) to `app`.
 void AddNodeOptions(CLI::App& app, NodeOptions& options);
 
 }  // namespace uavsim::dds

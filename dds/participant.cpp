@@ -11,8 +11,9 @@ namespace uavsim::dds {
 
 using namespace eprosima::fastdds::dds;
 
-Participant::Participant(int domain_id, const std::string& name, spdlog::logger& log)
-    : log_(log), domain_id_(domain_id) {
+Participant::Participant(const NodeOptions& options, const std::string& name, spdlog::logger& log)
+    : log_(log), domain_id_(options.domain_id) {
+  const int domain_id = options.domain_id;
   if (domain_id < 0 || domain_id > kMaxDomainId) {
     throw DdsError("domain id must be in 0.." + std::to_string(kMaxDomainId) + ", got " +
                    std::to_string(domain_id));

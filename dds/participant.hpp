@@ -15,6 +15,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <spdlog/logger.h>
 
+#include "dds/node_options.hpp"
+
 namespace uavsim::dds {
 
 // Domain ids usable with the default port mapping (7400 + 250 * id).
@@ -22,8 +24,9 @@ inline constexpr int kMaxDomainId = 232;
 
 class Participant {
  public:
-  // `name` shows in discovery (e.g. "world", "agent-3").
-  Participant(int domain_id, const std::string& name, spdlog::logger& log);
+  // `name` shows in discovery (e.g. "world", "agent-3"). The domain id and
+  // the transport, discovery and security settings come from `options`.
+  Participant(const NodeOptions& options, const std::string& name, spdlog::logger& log);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -23,7 +23,7 @@ MonitorNode::MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> re
   stop_ = std::make_unique<dds::StopSignal>(wakeup_);
   const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
   dds::LoadProfiles(profiles);
-  participant_ = std::make_unique<dds::Participant>(options_.node.domain_id, "monitor", *log_);
+  participant_ = std::make_unique<dds::Participant>(options_.node, "monitor", *log_);
   assign_reader_ = std::make_unique<dds::AssignReader>(*participant_, dds::kAssignTopic, &wakeup_);
   tick_reader_ = std::make_unique<dds::TickReader>(*participant_, dds::kTickTopic, &wakeup_);
   state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);

@@ -28,7 +28,7 @@ WorldNode::WorldNode(core::Scenario scenario, WorldOptions options)
   const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
   dds::LoadProfiles(profiles);
   log().debug("profiles {}", profiles);
-  participant_ = std::make_unique<dds::Participant>(options_.node.domain_id, "world", *log_);
+  participant_ = std::make_unique<dds::Participant>(options_.node, "world", *log_);
   assign_writer_ = std::make_unique<dds::AssignWriter>(*participant_, dds::kAssignTopic, &wakeup_);
   tick_writer_ = std::make_unique<dds::TickWriter>(*participant_, dds::kTickTopic, &wakeup_);
   event_writer_ = std::make_unique<dds::EventWriter>(*participant_, dds::kEventTopic, &wakeup_);

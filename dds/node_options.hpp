@@ -1,0 +1,29 @@
+// The options every uavsim process (world, agent, monitor) shares, and the
+// arguments that forward them to a child process. Transport, discovery and
+// security settings belong here, so that the participant is built from one
+// struct and `uavsim run` forwards them without knowing each one.
+// No Fast DDS here: the launcher links this without the DDS library.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace uavsim::dds {
+
+struct NodeOptions {
+  int domain_id = 0;
+  std::string profiles;           // XML profiles file ("" = resolve)
+  std::string log_level = "info";
+};
+
+// Adds the options of NodeOptions that every child of a run shares (all but
+// the domain id and the log level): --profiles, ...
+void AddSharedNodeOptions(CLI::App& app, NodeOptions& options);
+
+// The command-line arguments that give a child process the shared settings
+// of `options` (the inverse of AddSharedNodeOptions).
+std::vector<std::string> ForwardedNodeArgs(const NodeOptions& options);
+
+}  // namespace uavsim::dds
