@@ -151,8 +151,43 @@ std::string DbRecorder::Location(std::uint64_t run_id) const {
   return writer_.path() + " (run " + std::to_string(it->second.record_id) + ")";
 }
 
-bool DbRecorder::Busy() const {
-  return std::any_of(runs_.begin(), runs_.end(), [](const auto& kv) { return kv.second.outcome.has_value(); });
+bool DbRecorder::Busy(std::uint64_t run_id) const {
+  const auto it = runs_.find(run_id);
+  return it != runs_.end() && it->second.outcome.has_value();
+}
+
+// Writes every later step whose states are all in (the writer records the
+// holes as gaps), then the outcome. The recomputed hash then differs from
+// the run's, and `uavsim check` says so.
+void DbRecorder::GiveUp(std::uint64_t run_id) {
+  const auto it = runs_.find(run_id);
+  if (it == runs_.end() || !it->second.outcome) return;
+  Run& r = it->second;
+  const std::size_t n = r.current.size();
+  for (const auto& [step, samples] : r.states) {
+    if (step < r.next_step || step > r.outcome->steps) continue;
+    core::StepRecord rec{step, r.current, {}, std::vector<double>(n, 0.0)};
+    bool complete = true;
+    for (std::uint32_t id = 0; id < n && complete; ++id) {
+      if (!r.current[id].IsActive()) continue;
+      const auto s = samples.find(id);
+      if (s != samples.end()) {
+        rec.states[id] = s->second.state;
+        rec.compute_us[id] = s->second.compute_time_s * 1e6;
+      } else if (r.lost.count(id) > 0) {
+        rec.states[id].status = core::AgentStatus::kLost;
+      } else {
+        complete = false;
+      }
+    }
+    if (complete) WriteStep(r, rec);
+  }
+  if (r.next_step <= r.outcome->steps) {
+    writer_.MarkGap(r.record_id, r.next_step, r.outcome->steps, "states not received before the deadline");
+  }
+  std::fprintf(stderr, "uavsim-monitor: run %s: states missing, recorded with gaps\n", Hex(run_id).c_str());
+  writer_.EndRun(r.record_id, *r.outcome);
+  runs_.erase(it);
 }
 
 }  // namespace uavsim::monitor

@@ -42,7 +42,8 @@ class DbRecorder : public RunRecorder {
                    double compute_time_s) override;
   void RecordSummary(std::uint64_t run_id, const RunSummary& summary) override;
   std::string Location(std::uint64_t run_id) const override;
-  bool Busy() const override;
+  bool Busy(std::uint64_t run_id) const override;
+  void GiveUp(std::uint64_t run_id) override;
 
  private:
   struct Sample {

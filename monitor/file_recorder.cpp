@@ -132,7 +132,11 @@ std::string SummaryJson(std::uint64_t run_id, const RunSummary& s) {
     << ",\n  \"waypoints_reached\": " << o.waypoints_reached << ",\n  \"waypoints_total\": " << o.waypoints_total
     << ",\n  \"end_reason\": \"" << core::ToString(o.end_reason) << "\",\n  \"agents_lost\": " << s.agents_lost
     << ",\n  \"state_hash\": \"" << Hex(o.state_hash) << "\",\n  \"rejected_samples\": " << Quoted(s.rejected_samples)
-    << ",\n  \"pairs\": [";
+    << ",\n  \"separation_gaps\": [";
+  for (std::size_t i = 0; i < s.separation_gaps.size(); ++i) {
+    j << (i ? ", " : "") << "[" << s.separation_gaps[i].first << ", " << s.separation_gaps[i].second << "]";
+  }
+  j << "],\n  \"pairs\": [";
   for (std::size_t i = 0; i < o.pairs.size(); ++i) {
     const auto& p = o.pairs[i];
     j << (i ? "," : "") << "\n    {\"agent_a\": " << p.agent_a << ", \"agent_b\": " << p.agent_b

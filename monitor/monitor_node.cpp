@@ -56,22 +56,43 @@ int MonitorNode::Run() {
     HandleStates();
     HandleEvents();
     HandleOutcomes();
+    ServiceRuns();
     if (shutdown_) break;
     if (auto rc = CheckWorld()) return *rc;
     // States come one per agent per step: wake once per step's worth of them.
     std::uint64_t batch = 1;
-    if (current_run_) batch = std::max<std::uint64_t>(1, runs_[*current_run_].info.agents);
+    if (current_run_ && runs_.count(*current_run_) > 0) {
+      batch = std::max<std::uint64_t>(1, runs_.at(*current_run_).info.agents);
+    }
     state_reader_->WakeWhenUnread(batch);
     if (state_reader_->unread() >= batch) continue;
     wakeup_.WaitFor(std::chrono::milliseconds(100));
   }
   // States may still be on their way when the shutdown comes: give the
   // recorder a moment to complete the runs whose outcome it has.
+  const auto pending = [&] {
+    return std::any_of(runs_.begin(), runs_.end(), [](const auto& kv) { return kv.second.summary.has_value(); });
+  };
   const auto drain_until = Clock::now() + std::chrono::seconds(2);
-  while (recorder_->Busy() && Clock::now() < drain_until && !stop_->requested()) {
+  while (pending() && Clock::now() < drain_until && !stop_->requested()) {
+    HandleAssigns();
+    HandleTicks();
     HandleStates();
     HandleEvents();
-    if (recorder_->Busy()) wakeup_.WaitFor(std::chrono::milliseconds(20));
+    HandleOutcomes();
+    ServiceRuns();
+    if (pending()) wakeup_.WaitFor(std::chrono::milliseconds(20));
+  }
+  // Whatever is still missing now will not come: record the gaps.
+  for (auto it = runs_.begin(); it != runs_.end();) {
+    RunData& r = it->second;
+    if (!r.summary) {
+      ++it;
+      continue;
+    }
+    const bool closed = FinishRun(r, true);
+    if (closed && current_run_ == it->first) current_run_.reset();
+    it = closed ? runs_.erase(it) : std::next(it);
   }
   log().info("shutdown command: exiting");
   return kExitOk;
@@ -80,7 +101,7 @@ int MonitorNode::Run() {
 MonitorNode::RunData& MonitorNode::Data(std::uint64_t run_id) {
   auto it = runs_.find(run_id);
   if (it == runs_.end()) {
-    it = runs_.emplace(run_id, RunData{}).first;
+    it = runs_.emplace(run_id, RunData(options_.gap_after_s)).first;
     it->second.info.run_id = run_id;
   }
   return it->second;
@@ -101,9 +122,12 @@ void MonitorNode::HandleAssigns() {
     r.info.agents = a.agent_count();
     r.info.scenario_yaml = a.scenario_yaml();
     r.info.perturb = a.perturb();
+    r.steps.SetScenario(*r.scenario);
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
     last_tick_at_ = Clock::now();
+    // Ticks and states may have come before the assignment (other topics).
+    RecordCompleteSteps(r);
     log().info("run {:016x}: scenario '{}', seed {}, {} agents -> {}", a.run_id(), r.info.scenario, a.seed(),
                a.agent_count(), recorder_->Location(a.run_id()));
   });
@@ -122,8 +146,8 @@ void MonitorNode::HandleTicks() {
       return;
     }
     last_tick_at_ = Clock::now();
-    r.ticks[t.step()] = t.active();
-    if (t.command() == wire::TICK_END) r.ended = true;
+    r.steps.AddTick(t.step(), t.active());
+    if (t.command() == wire::TICK_END) r.steps.SetEnded();
     RecordCompleteSteps(r);
   });
 }
@@ -134,43 +158,69 @@ void MonitorNode::HandleStates() {
     const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
     // Steps already recorded are stale; nothing runs further than the step limit.
     const std::uint64_t max_step = r.scenario ? r.scenario->StepCount() : ~0ULL;
+    const std::uint64_t next = r.steps.next_step();
     // The recorder gets every valid state, also those the separations no
     // longer need (an agent's last state after it arrived).
     if (!dds::CheckState(s, s.run_id(), n, {0, max_step})) {
       recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s());
     }
-    if (auto bad = dds::CheckState(s, s.run_id(), n, {r.recorded_steps, max_step})) {
+    if (auto bad = dds::CheckState(s, s.run_id(), n, {next, max_step})) {
       r.rejects.Count(*bad);
       return;
     }
-    r.states[s.step()][s.agent_id()] = dds::FromWire(s);
+    r.steps.AddState(s.step(), dds::FromWire(s));
     RecordCompleteSteps(r);
   });
 }
 
-// A step is complete when its tick says who was active and the states of all
-// of them are in; steps complete in order.
-void MonitorNode::RecordCompleteSteps(RunData& r) {
-  if (!r.scenario) return;
-  const std::size_t n = r.scenario->agents.size();
-  while (!r.ticks.empty()) {
-    const auto it = r.ticks.begin();
-    const std::uint64_t k = it->first;
-    auto& at = r.states[k];
-    for (std::uint32_t id : it->second) {
-      if (at.count(id) == 0) return;
+bool MonitorNode::RecordCompleteSteps(RunData& r, bool give_up) {
+  const double now_s = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  const std::size_t gaps = r.steps.gaps().size();
+  const bool done = r.steps.Poll(now_s, give_up, [&](const core::SeparationAssembler::Step& step) {
+    recorder_->RecordSeparations(r.info.run_id, step.step, step.time_s, step.pairs);
+  });
+  for (std::size_t g = gaps; g < r.steps.gaps().size(); ++g) {
+    log().warn("run {:016x}: steps {}..{} incomplete (a tick or state sample missing): recorded as a gap",
+               r.info.run_id, r.steps.gaps()[g].first, r.steps.gaps()[g].second);
+  }
+  return done;
+}
+
+bool MonitorNode::FinishRun(RunData& r, bool give_up) {
+  const bool overdue =
+      give_up || Clock::now() - r.summary_at >
+                     std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.gap_after_s));
+  if (!r.summary_written) {
+    r.steps.SetEnded();
+    if (!RecordCompleteSteps(r, overdue)) return false;
+    RunSummary& s = *r.summary;
+    s.events = r.events;
+    s.rejected_samples = r.rejects.Summary();
+    s.separation_gaps = r.steps.gaps();
+    recorder_->RecordSummary(r.info.run_id, s);
+    r.summary_written = true;
+    log().info("run {:016x} recorded: {} steps, {} collisions, {} lost, hash {:016x}, {} separation gaps -> {}",
+               r.info.run_id, s.outcome.steps, s.outcome.collisions, s.agents_lost, s.outcome.state_hash,
+               s.separation_gaps.size(), recorder_->Location(r.info.run_id));
+  }
+  if (recorder_->Busy(r.info.run_id)) {
+    if (!overdue) return false;
+    recorder_->GiveUp(r.info.run_id);
+  }
+  return true;
+}
+
+void MonitorNode::ServiceRuns() {
+  for (auto it = runs_.begin(); it != runs_.end();) {
+    RunData& r = it->second;
+    if (!r.summary) {
+      RecordCompleteSteps(r);  // gives up a blocked step after gap_after_s
+      ++it;
+      continue;
     }
-    std::vector<core::AgentState> at_k(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      at_k[i].id = i;
-      at_k[i].status = core::AgentStatus::kLost;  // not active at k: not measured
-    }
-    for (std::uint32_t id : it->second) at_k[id] = at[id];
-    recorder_->RecordSeparations(r.info.run_id, k, static_cast<double>(k) * r.scenario->dt_s,
-                                 core::RunTracker::Separations(*r.scenario, at_k));
-    r.recorded_steps = k + 1;
-    r.ticks.erase(it);
-    r.states.erase(r.states.begin(), r.states.upper_bound(k));
+    const bool closed = FinishRun(r);
+    if (closed && current_run_ == it->first) current_run_.reset();
+    it = closed ? runs_.erase(it) : std::next(it);
   }
 }
 
@@ -200,18 +250,14 @@ void MonitorNode::HandleOutcomes() {
     // Events are reliable and come from the same writer participant, but on
     // another topic: take what is there before the summary is cut.
     HandleEvents();
-    RunSummary s;
-    s.outcome = dds::FromWire(o);
-    s.wall_time_s = o.wall_time_s();
-    s.agents_lost = o.agents_lost();
-    s.events = r.events;
-    s.rejected_samples = r.rejects.Summary();
-    recorder_->RecordSummary(o.run_id(), s);
-    log().info("run {:016x} recorded: {} steps, {} collisions, {} lost, hash {:016x}, {} separation steps -> {}",
-               o.run_id(), o.steps(), o.collisions(), o.agents_lost(), o.state_hash(), r.recorded_steps,
-               recorder_->Location(o.run_id()));
-    runs_.erase(o.run_id());
-    if (current_run_ == o.run_id()) current_run_.reset();
+    if (r.summary) return;  // a duplicate
+    RunSummary summary;
+    summary.outcome = dds::FromWire(o);
+    summary.wall_time_s = o.wall_time_s();
+    summary.agents_lost = o.agents_lost();
+    r.summary = summary;
+    r.summary_at = Clock::now();
+    // Written by ServiceRuns once the run's steps are recorded (or overdue).
   });
 }
 

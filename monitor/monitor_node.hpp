@@ -17,6 +17,7 @@
 #include <spdlog/logger.h>
 
 #include "core/scenario.hpp"
+#include "core/separation_assembler.hpp"
 #include "dds/node_support.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
@@ -29,6 +30,10 @@ struct MonitorOptions {
   std::string out_dir = "out";
   std::string record_path;       // SQLite run record (--record); empty = files under out_dir
   double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
+  // A step whose tick or states are still incomplete this long after a later
+  // step (or the outcome) came is recorded as a gap, so one lost sample
+  // cannot hold back the rest of the run.
+  double gap_after_s = 1.0;
 };
 
 inline constexpr int kExitOk = 0;
@@ -46,12 +51,13 @@ class MonitorNode {
   struct RunData {
     RunInfo info;
     std::optional<core::Scenario> scenario;
-    std::map<std::uint64_t, std::vector<std::uint32_t>> ticks;  // step -> active set
-    std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;
+    explicit RunData(double gap_after_s) : steps(gap_after_s) {}
+    core::SeparationAssembler steps;  // ticks + states -> separations, gaps
     std::vector<core::Event> events;
     dds::RejectCounter rejects;
-    std::uint64_t recorded_steps = 0;
-    bool ended = false;
+    std::optional<RunSummary> summary;  // the outcome came; written once the steps are
+    Clock::time_point summary_at;
+    bool summary_written = false;
   };
   RunData& Data(std::uint64_t run_id);
   void HandleAssigns();
@@ -59,7 +65,13 @@ class MonitorNode {
   void HandleStates();
   void HandleEvents();
   void HandleOutcomes();
-  void RecordCompleteSteps(RunData& r);
+  // Records the separations of every step now complete (gives up blocked
+  // steps as gaps, at once with `give_up`); true when none is pending.
+  bool RecordCompleteSteps(RunData& r, bool give_up = false);
+  // Writes the summary of a run whose outcome came, once its steps are
+  // recorded or overdue (or at once with `give_up`); true when closed.
+  bool FinishRun(RunData& r, bool give_up = false);
+  void ServiceRuns();
   std::optional<int> CheckWorld();
   spdlog::logger& log() { return *log_; }
 

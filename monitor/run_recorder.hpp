@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/run_tracker.hpp"
@@ -27,6 +28,9 @@ struct RunSummary {
   std::uint32_t agents_lost = 0;
   std::vector<core::Event> events;   // every event received for the run
   std::string rejected_samples;      // validation counters ("none" if clean)
+  // Steps (from, to inclusive) whose separations could not be recorded:
+  // a state sample or a tick never reached the monitor in time.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> separation_gaps;
 };
 
 class RunRecorder {
@@ -44,9 +48,12 @@ class RunRecorder {
   virtual void RecordSummary(std::uint64_t run_id, const RunSummary& summary) = 0;
   // Where the record of `run_id` is (for logs).
   virtual std::string Location(std::uint64_t run_id) const = 0;
-  // True while a run's summary came but some of its states are still due
-  // (the monitor keeps reading for a moment before it exits).
-  virtual bool Busy() const { return false; }
+  // True while the summary of `run_id` came but some of its states are
+  // still due (the monitor keeps reading for a moment).
+  virtual bool Busy(std::uint64_t /*run_id*/) const { return false; }
+  // The summary of `run_id` came and its missing states are overdue: record
+  // what there is, with the missing steps as gaps, and close the run.
+  virtual void GiveUp(std::uint64_t /*run_id*/) {}
 };
 
 }  // namespace uavsim::monitor
