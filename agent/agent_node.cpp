@@ -219,7 +219,7 @@ void AgentNode::MaybeStep() {
   r.own = out.next;
   r.own_step = k + 1;
   ++r.steps_done;
-  state_writer_->Write(dds::ToWire(r.own, r.run_id, r.own_step, compute_s));
+  state_writer_->Write(dds::ToWire(r.own, r.run_id, r.own_step, compute_s, &out.decision));
   r.pending.reset();
   r.states.erase(r.states.begin(), r.states.upper_bound(k));
 }

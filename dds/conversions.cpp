@@ -15,8 +15,80 @@ Eigen::Vector3d V(const wire::Vec3& w) { return {w.x(), w.y(), w.z()}; }
 
 }  // namespace
 
+namespace {
+
+enum DecisionFlag : std::uint8_t {
+  kTracked = 1 << 0,
+  kThreat = 1 << 1,
+  kConflict = 1 << 2,
+  kHeadOn = 1 << 3,
+  kUsed = 1 << 4,
+  kTauEmpty = 1 << 5,
+  kResEmpty = 1 << 6,
+};
+
+wire::StepDecision ToWire(const core::Decision& d) {
+  wire::StepDecision w;
+  w.avoiding(d.avoiding);
+  w.heading_error_rad(d.heading_error_rad);
+  w.elevation_error_rad(d.elevation_error_rad);
+  w.accel_cmd_radps2(V(d.accel_cmd_radps2));
+  w.obstacles().reserve(d.obstacles.size());
+  for (const core::ObstacleDecision& o : d.obstacles) {
+    wire::ObstacleDecision x;
+    x.obstacle_id(o.obstacle_id);
+    std::uint8_t f = 0;
+    if (o.tracked) f |= kTracked;
+    if (o.threat) f |= kThreat;
+    if (o.conflict) f |= kConflict;
+    if (o.head_on) f |= kHeadOn;
+    if (o.used) f |= kUsed;
+    if (o.tau_s.IsEmpty()) {
+      f |= kTauEmpty;
+    } else {
+      x.tau_lo_s(o.tau_s.lo());
+      x.tau_hi_s(o.tau_s.hi());
+    }
+    if (o.r_res_m.IsEmpty()) {
+      f |= kResEmpty;
+    } else {
+      x.r_res_lo_m(o.r_res_m.lo());
+      x.r_res_hi_m(o.r_res_m.hi());
+    }
+    x.flags(f);
+    w.obstacles().push_back(x);
+  }
+  return w;
+}
+
+}  // namespace
+
+core::Decision DecisionFromWire(const wire::State& s) {
+  const wire::StepDecision& w = s.decision();
+  core::Decision d;
+  d.avoiding = w.avoiding();
+  d.heading_error_rad = w.heading_error_rad();
+  d.elevation_error_rad = w.elevation_error_rad();
+  d.accel_cmd_radps2 = V(w.accel_cmd_radps2());
+  d.obstacles.reserve(w.obstacles().size());
+  for (const wire::ObstacleDecision& x : w.obstacles()) {
+    core::ObstacleDecision o;
+    o.obstacle_id = x.obstacle_id();
+    const std::uint8_t f = x.flags();
+    o.tracked = (f & kTracked) != 0;
+    o.threat = (f & kThreat) != 0;
+    o.conflict = (f & kConflict) != 0;
+    o.head_on = (f & kHeadOn) != 0;
+    o.used = (f & kUsed) != 0;
+    if ((f & kTauEmpty) == 0) o.tau_s = core::Interval(x.tau_lo_s(), x.tau_hi_s());
+    if ((f & kResEmpty) == 0) o.r_res_m = core::Interval(x.r_res_lo_m(), x.r_res_hi_m());
+    d.obstacles.push_back(o);
+  }
+  return d;
+}
+
 wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_t step,
-                   double compute_time_s) {
+                   double compute_time_s, const core::Decision* decision) {
   wire::State w;
   w.agent_id(s.id);
   w.run_id(run_id);
@@ -28,6 +100,7 @@ wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_
   w.status(static_cast<std::uint8_t>(s.status));
   w.waypoint_index(s.waypoint_index);
   w.compute_time_s(compute_time_s);
+  if (decision) w.decision(ToWire(*decision));
   return w;
 }
 

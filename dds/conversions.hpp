@@ -8,14 +8,17 @@
 
 #include "uavsim.h"
 
+#include "core/agent_controller.hpp"
 #include "core/run_tracker.hpp"
 #include "core/state.hpp"
 
 namespace uavsim::dds {
 
 wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_t step,
-                   double compute_time_s);
+                   double compute_time_s, const core::Decision* decision = nullptr);
 core::AgentState FromWire(const wire::State& s);
+// The decision a state sample carries (that of the step that led to it).
+core::Decision DecisionFromWire(const wire::State& s);
 
 wire::Event ToWire(const core::Event& e, std::uint64_t run_id);
 core::Event FromWire(const wire::Event& e);

@@ -37,6 +37,24 @@ bool IsFinite(const wire::Vec3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
+std::optional<Reject> CheckDecision(const wire::StepDecision& d, std::uint32_t agent_id, std::uint32_t agent_count) {
+  if (!std::isfinite(d.heading_error_rad()) || !std::isfinite(d.elevation_error_rad()) ||
+      !IsFinite(d.accel_cmd_radps2())) {
+    return Reject::kNonFinite;
+  }
+  if (d.obstacles().size() >= agent_count && !d.obstacles().empty()) return Reject::kBadValue;
+  // Interval bounds may be infinite (an unbounded set), never NaN or reversed.
+  const auto bad_interval = [](double lo, double hi) { return std::isnan(lo) || std::isnan(hi) || lo > hi; };
+  for (const wire::ObstacleDecision& o : d.obstacles()) {
+    if (o.obstacle_id() >= agent_count) return Reject::kUnknownAgent;
+    if (o.obstacle_id() == agent_id || o.flags() >= (1u << 7)) return Reject::kBadValue;
+    if (bad_interval(o.tau_lo_s(), o.tau_hi_s()) || bad_interval(o.r_res_lo_m(), o.r_res_hi_m())) {
+      return Reject::kBadValue;
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Reject> CheckState(const wire::State& s, std::uint64_t run_id, std::uint32_t agent_count,
                                  StepWindow window) {
   if (s.run_id() != run_id) return Reject::kWrongRun;
@@ -46,6 +64,7 @@ std::optional<Reject> CheckState(const wire::State& s, std::uint64_t run_id, std
     return Reject::kNonFinite;
   }
   if (s.status() > 2) return Reject::kBadValue;
+  if (auto bad = CheckDecision(s.decision(), s.agent_id(), agent_count)) return bad;
   if (s.step() < window.min_step) return Reject::kStaleStep;
   if (s.step() > window.max_step) return Reject::kFutureStep;
   return std::nullopt;

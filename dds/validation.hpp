@@ -46,6 +46,10 @@ struct StepWindow {
 
 bool IsFinite(const wire::Vec3& v);
 
+// The decision a state carries: finite commands, at most agent_count - 1
+// obstacles, each another known agent, intervals without NaN and lo <= hi.
+std::optional<Reject> CheckDecision(const wire::StepDecision& d, std::uint32_t agent_id, std::uint32_t agent_count);
+
 // State samples of run `run_id` with `agent_count` agents.
 std::optional<Reject> CheckState(const wire::State& s, std::uint64_t run_id, std::uint32_t agent_count,
                                  StepWindow window);

@@ -73,11 +73,11 @@ void DbRecorder::RecordEvent(std::uint64_t run_id, const core::Event& event) {
 }
 
 void DbRecorder::RecordState(std::uint64_t run_id, std::uint64_t step, const core::AgentState& state,
-                             double compute_time_s) {
+                             double compute_time_s, const core::Decision& decision) {
   if (step == 0) return;  // step 0 is written at BeginRun
   Run& r = runs_[run_id];
   if (r.scenario && step < r.next_step) return;
-  r.states[step][state.id] = Sample{state, compute_time_s};
+  r.states[step][state.id] = Sample{state, compute_time_s, decision};
   WriteCompleteSteps(run_id, r);
 }
 
@@ -99,7 +99,7 @@ void DbRecorder::WriteCompleteSteps(std::uint64_t run_id, Run& r) {
       if (r.current[id].IsActive() && !got && !lost_at(id)) complete = false;
     }
     if (!complete) break;
-    core::StepRecord rec{k + 1, r.current, {}, std::vector<double>(n, 0.0)};
+    core::StepRecord rec{k + 1, r.current, std::vector<core::Decision>(n), std::vector<double>(n, 0.0)};
     for (std::uint32_t id = 0; id < n; ++id) {
       if (!r.current[id].IsActive()) continue;  // arrived or lost: carried unchanged
       if (lost_at(id)) {
@@ -108,6 +108,7 @@ void DbRecorder::WriteCompleteSteps(std::uint64_t run_id, Run& r) {
         const Sample& s = at_it->second.at(id);
         rec.states[id] = s.state;
         rec.compute_us[id] = s.compute_time_s * 1e6;
+        rec.decisions[id] = s.decision;
       }
     }
     r.states.erase(r.states.begin(), r.states.upper_bound(k + 1));
@@ -166,7 +167,7 @@ void DbRecorder::GiveUp(std::uint64_t run_id) {
   const std::size_t n = r.current.size();
   for (const auto& [step, samples] : r.states) {
     if (step < r.next_step || step > r.outcome->steps) continue;
-    core::StepRecord rec{step, r.current, {}, std::vector<double>(n, 0.0)};
+    core::StepRecord rec{step, r.current, std::vector<core::Decision>(n), std::vector<double>(n, 0.0)};
     bool complete = true;
     for (std::uint32_t id = 0; id < n && complete; ++id) {
       if (!r.current[id].IsActive()) continue;
@@ -174,6 +175,7 @@ void DbRecorder::GiveUp(std::uint64_t run_id) {
       if (s != samples.end()) {
         rec.states[id] = s->second.state;
         rec.compute_us[id] = s->second.compute_time_s * 1e6;
+        rec.decisions[id] = s->second.decision;
       } else if (r.lost.count(id) > 0) {
         rec.states[id].status = core::AgentStatus::kLost;
       } else {

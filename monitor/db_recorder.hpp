@@ -12,8 +12,8 @@
 // are in; the outcome is written (EndRun) once every step up to the
 // outcome's last is.
 // is. Events are the world's, except `run_ended` (as in-process, the end is
-// in the runs row). Compute times are the agents' (compute_time_s); the
-// decisions and commands tables stay empty (agents do not publish them).
+// in the runs row). Compute times and decisions are the agents' own, as
+// their state samples carry them (decisions and commands tables).
 // Throws record::RecordError from the constructor if `path` is not a record.
 #pragma once
 
@@ -39,7 +39,7 @@ class DbRecorder : public RunRecorder {
                          const std::vector<core::PairSeparation>& pairs) override;
   void RecordEvent(std::uint64_t run_id, const core::Event& event) override;
   void RecordState(std::uint64_t run_id, std::uint64_t step, const core::AgentState& state,
-                   double compute_time_s) override;
+                   double compute_time_s, const core::Decision& decision) override;
   void RecordSummary(std::uint64_t run_id, const RunSummary& summary) override;
   std::string Location(std::uint64_t run_id) const override;
   bool Busy(std::uint64_t run_id) const override;
@@ -49,6 +49,7 @@ class DbRecorder : public RunRecorder {
   struct Sample {
     core::AgentState state;
     double compute_time_s = 0.0;
+    core::Decision decision;
   };
   struct Run {
     std::optional<core::Scenario> scenario;  // set by BeginRun

@@ -162,7 +162,7 @@ void MonitorNode::HandleStates() {
     // The recorder gets every valid state, also those the separations no
     // longer need (an agent's last state after it arrived).
     if (!dds::CheckState(s, s.run_id(), n, {0, max_step})) {
-      recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s());
+      recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s));
     }
     if (auto bad = dds::CheckState(s, s.run_id(), n, {next, max_step})) {
       r.rejects.Count(*bad);

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/agent_controller.hpp"
 #include "core/run_tracker.hpp"
 
 namespace uavsim::monitor {
@@ -42,9 +43,10 @@ class RunRecorder {
                                  const std::vector<core::PairSeparation>& pairs) = 0;
   virtual void RecordEvent(std::uint64_t run_id, const core::Event& event) = 0;
   // Every validated state sample (an agent's state at `step`, with the time
-  // its step step-1 -> step took), for recorders that keep the states.
+  // its step step-1 -> step took and what it decided in it), for recorders
+  // that keep the states.
   virtual void RecordState(std::uint64_t /*run_id*/, std::uint64_t /*step*/, const core::AgentState& /*state*/,
-                           double /*compute_time_s*/) {}
+                           double /*compute_time_s*/, const core::Decision& /*decision*/) {}
   virtual void RecordSummary(std::uint64_t run_id, const RunSummary& summary) = 0;
   // Where the record of `run_id` is (for logs).
   virtual std::string Location(std::uint64_t run_id) const = 0;

@@ -1,6 +1,8 @@
 #!/bin/sh
 # A distributed run recorded by the monitor into an SQLite run record must
-# pass the same checks as the in-process record (config/checks/): runs
+# pass the same checks as the in-process record (config/checks/), and hold
+# the same decisions and commands as the in-process record of the same run
+# (compared as `uavsim export --csv` output, byte for byte): runs
 # `uavsim run SCENARIO --seed 1 --domain DOMAIN --record DB` (bounded wait;
 # on timeout SIGTERM to uavsim's PID, which stops its children, then
 # SIGKILL), then `uavsim check DB CHECKS`. UAVSIM_TEST_VERBOSE="-v -v" in the
@@ -38,3 +40,24 @@ if [ "$rc" -ne 0 ]; then
   echo "uavsim check exited $rc" >&2
   exit 1
 fi
+# The agents' decisions travel with their states: the distributed record must
+# explain every manoeuvre exactly as the in-process one does.
+ref="$db.in-process.db"
+rm -f "$ref" "$ref-wal" "$ref-shm"
+rm -rf "$out/csv-distributed" "$out/csv-in-process"
+"$uavsim" run --in-process "$scenario" --seed 1 --record "$ref" >/dev/null || { echo "in-process run failed" >&2; exit 1; }
+"$uavsim" export "$db" --csv "$out/csv-distributed" >/dev/null || exit 1
+"$uavsim" export "$ref" --csv "$out/csv-in-process" >/dev/null || exit 1
+for table in decisions commands; do
+  rows=$(($(wc -l <"$out/csv-in-process/$table.csv") - 1))
+  if [ "$rows" -le 0 ]; then
+    echo "the in-process record has no $table rows" >&2
+    exit 1
+  fi
+  if ! cmp -s "$out/csv-distributed/$table.csv" "$out/csv-in-process/$table.csv"; then
+    echo "$table differ between the distributed and the in-process record:" >&2
+    diff "$out/csv-distributed/$table.csv" "$out/csv-in-process/$table.csv" | head -5 >&2
+    exit 1
+  fi
+  echo "$table: $rows rows, identical to the in-process record"
+done
