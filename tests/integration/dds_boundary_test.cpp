@@ -84,6 +84,71 @@ TEST(Validation, StateRejections) {
   EXPECT_EQ(CheckState(status, 42, 4, {7, 8}), Reject::kBadValue);
 }
 
+core::Decision SomeDecision() {
+  core::Decision d;
+  d.avoiding = true;
+  d.heading_error_rad = -0.25;
+  d.elevation_error_rad = 0.125;
+  d.accel_cmd_radps2 = {0.0, 0.1 + 0.2, -1e-9};
+  core::ObstacleDecision a;
+  a.obstacle_id = 0;
+  a.tracked = a.threat = a.conflict = a.used = true;
+  a.tau_s = core::Interval(1.5, std::numeric_limits<double>::infinity());
+  a.r_res_m = core::Interval(-3.0, 7.25);
+  core::ObstacleDecision b;
+  b.obstacle_id = 2;
+  b.head_on = true;  // intervals empty
+  d.obstacles = {a, b};
+  return d;
+}
+
+TEST(Conversions, DecisionRoundTripIsExact) {
+  const core::Decision d = SomeDecision();
+  const wire::State w = ToWire(SomeState(), 42, 7, 0.0, &d);
+  const core::Decision back = DecisionFromWire(w);
+  EXPECT_EQ(back.avoiding, d.avoiding);
+  EXPECT_EQ(back.heading_error_rad, d.heading_error_rad);
+  EXPECT_EQ(back.elevation_error_rad, d.elevation_error_rad);
+  EXPECT_EQ(back.accel_cmd_radps2, d.accel_cmd_radps2);
+  ASSERT_EQ(back.obstacles.size(), 2u);
+  EXPECT_TRUE(back.obstacles[0].tracked && back.obstacles[0].threat && back.obstacles[0].conflict &&
+              back.obstacles[0].used && !back.obstacles[0].head_on);
+  EXPECT_EQ(back.obstacles[0].tau_s.lo(), 1.5);
+  EXPECT_EQ(back.obstacles[0].tau_s.hi(), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(back.obstacles[0].r_res_m.lo(), -3.0);
+  EXPECT_EQ(back.obstacles[1].obstacle_id, 2u);
+  EXPECT_TRUE(back.obstacles[1].head_on && !back.obstacles[1].tracked);
+  EXPECT_TRUE(back.obstacles[1].tau_s.IsEmpty());
+  EXPECT_TRUE(back.obstacles[1].r_res_m.IsEmpty());
+  EXPECT_FALSE(CheckState(w, 42, 4, {7, 8}));
+}
+
+TEST(Validation, DecisionRejections) {
+  const core::Decision d = SomeDecision();
+  const wire::State good = ToWire(SomeState(), 42, 7, 0.0, &d);  // agent 3 of 4
+  wire::State x = good;
+  x.decision().heading_error_rad(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(CheckState(x, 42, 4, {7, 8}), Reject::kNonFinite);
+  x = good;
+  x.decision().obstacles()[1].obstacle_id(3);  // itself
+  EXPECT_EQ(CheckState(x, 42, 4, {7, 8}), Reject::kBadValue);
+  x = good;
+  x.decision().obstacles()[1].obstacle_id(9);
+  EXPECT_EQ(CheckState(x, 42, 4, {7, 8}), Reject::kUnknownAgent);
+  x = good;
+  x.decision().obstacles()[0].r_res_lo_m(8.0);  // lo > hi
+  EXPECT_EQ(CheckState(x, 42, 4, {7, 8}), Reject::kBadValue);
+  x = good;
+  x.decision().obstacles()[0].tau_hi_s(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(CheckState(x, 42, 4, {7, 8}), Reject::kBadValue);
+  x = good;
+  x.decision().obstacles()[0].flags(0x80);
+  EXPECT_EQ(CheckState(x, 42, 4, {7, 8}), Reject::kBadValue);
+  x = good;
+  x.decision().obstacles().resize(4);  // more obstacles than other agents
+  EXPECT_EQ(CheckState(x, 42, 4, {7, 8}), Reject::kBadValue);
+}
+
 TEST(Validation, TickAndEventRejections) {
   wire::Tick t;
   t.run_id(1);
