@@ -115,7 +115,8 @@ std::string FindNodeBinaries() {
                            " (set UAVSIM_BIN_DIR)");
 }
 
-int RunDistributed(const RunDistributedArgs& args) {
+int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>& outcomes,
+                      const std::function<void(const OutcomeFields&)>& on_outcome) {
   const core::Scenario scenario = loader::LoadScenarioFile(args.scenario_path);
   const auto count = static_cast<std::uint32_t>(scenario.agents.size());
   const std::uint32_t n = args.agents.value_or(count);
@@ -151,18 +152,19 @@ int RunDistributed(const RunDistributedArgs& args) {
         "agent", bin + "/uavsim-agent", with_node_args({"--domain", d, "--log-level", level})));
   }
   std::vector<std::string> world_args{args.scenario_path, "--domain", d, "--seed", std::to_string(seed),
+                                      "--runs", std::to_string(args.runs),
                                       "--agents", std::to_string(n), "--monitors", "1",
                                       "--mode", args.realtime ? "realtime" : "fast", "--speed", Fixed(args.speed),
                                       "--join-timeout-s", Fixed(args.join_timeout_s),
                                       "--lost-deadline-s", Fixed(args.lost_deadline_s), "--progress",
                                       "--log-level", level};
+  if (args.perturb) world_args.push_back("--perturb");
   children.push_back(
       std::make_unique<ChildProcess>("world", bin + "/uavsim-world", with_node_args(world_args), true));
   ChildProcess& world = *children.back();
 
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  const bool tty = args.step_progress && ::isatty(STDERR_FILENO) != 0;
   LineReader reader;
-  std::string outcome_line;
   std::uint64_t last_tenth = 0;
   bool world_open = true;
   bool interrupted = false;
@@ -178,6 +180,7 @@ int RunDistributed(const RunDistributedArgs& args) {
       world_open = reader.ReadSome(world.stdout_fd(), lines);
       for (const auto& line : lines) {
         if (line.rfind("progress ", 0) == 0) {
+          if (!args.step_progress) continue;
           unsigned long long k = 0, total = 1;
           if (std::sscanf(line.c_str(), "progress %llu %llu", &k, &total) != 2 || total == 0) continue;
           if (tty) {
@@ -187,7 +190,8 @@ int RunDistributed(const RunDistributedArgs& args) {
             std::fprintf(stderr, "uavsim: step %llu / %llu\n", k, total);
           }
         } else if (line.rfind("outcome ", 0) == 0) {
-          outcome_line = line;
+          outcomes.push_back(KeyValues(line));
+          if (on_outcome) on_outcome(outcomes.back());
         } else {
           std::printf("%s\n", line.c_str());
         }
@@ -227,9 +231,15 @@ int RunDistributed(const RunDistributedArgs& args) {
   for (auto& c : children) pids.push_back(c->pid());
   const auto removed = shm.Clean(pids);
   if (!removed.empty()) std::fprintf(stderr, "uavsim: removed %zu stale /dev/shm files\n", removed.size());
+  if (rc != 0 && !interrupted) std::fprintf(stderr, "uavsim: world exit code %d\n", rc);
+  return rc;
+}
 
-  if (!outcome_line.empty()) {
-    auto kv = KeyValues(outcome_line);
+int RunDistributed(const RunDistributedArgs& args) {
+  std::vector<OutcomeFields> outcomes;
+  int rc = LaunchDistributed(args, outcomes);
+  if (!outcomes.empty()) {
+    auto kv = outcomes.back();
     std::printf("outcome: %s seed %s: %s steps (%s s simulated), %s collisions, way-points %s, %s lost, end %s\n",
                 kv["scenario"].c_str(), kv["seed"].c_str(), kv["steps"].c_str(), kv["duration_s"].c_str(),
                 kv["collisions"].c_str(), kv["waypoints"].c_str(), kv["lost"].c_str(), kv["end"].c_str());
@@ -244,7 +254,6 @@ int RunDistributed(const RunDistributedArgs& args) {
     std::fprintf(stderr, "uavsim: the world exited without an outcome\n");
     rc = 1;
   }
-  if (rc != 0 && !interrupted) std::fprintf(stderr, "uavsim: world exit code %d\n", rc);
   return rc;
 }
 

@@ -8,6 +8,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -31,7 +34,23 @@ struct RunDistributedArgs {
   double lost_deadline_s = 2.0;            // --lost-deadline-s
   double grace_s = 3.0;                    // SIGTERM -> SIGKILL grace period
   dds::NodeOptions node;                   // --profiles, ...: forwarded to every child
+  // Monte Carlo (uavsim montecarlo): the same processes serve `runs` runs,
+  // seeds seed, seed+1, ..., perturbed if `perturb`.
+  std::uint32_t runs = 1;
+  bool perturb = false;
+  bool step_progress = true;               // print "step k / n" on stderr
 };
+
+// The world's "outcome key=value ..." line of one run, as a map.
+using OutcomeFields = std::map<std::string, std::string>;
+
+// Starts monitor, agents and world for `args` (args.runs runs), forwards
+// signals, waits, stops every child and cleans /dev/shm. Calls `on_outcome`
+// for each run's outcome as the world reports it. Returns the exit code
+// (0 only if the world and the monitor succeeded); `outcomes` gets every
+// run's outcome fields. Throws loader::ConfigError on a bad scenario.
+int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>& outcomes,
+                      const std::function<void(const OutcomeFields&)>& on_outcome = {});
 
 // Adds --seed, --domain, --agents, --realtime, --speed, --out, -v,
 // --join-timeout-s, --lost-deadline-s to `run_cmd` (not the scenario

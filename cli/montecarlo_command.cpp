@@ -12,10 +12,18 @@
 #include <sstream>
 #include <thread>
 
+#include <filesystem>
+#include <set>
+
 #include "cli/montecarlo_table.hpp"
+#include "cli/run_recorder.hpp"
 #include "core/simulator.hpp"
 #include "core/statistics.hpp"
 #include "loader/scenario_loader.hpp"
+#include "record/record_reader.hpp"
+#ifdef UAVSIM_WITH_DDS
+#include "cli/launch.hpp"
+#endif
 
 namespace uavsim::cli {
 namespace {
@@ -29,6 +37,10 @@ struct Options {
   unsigned jobs = 0;
   std::string markdown;
   bool no_perturb = false;
+  std::string record;  // the runs go into this run record
+#ifdef UAVSIM_WITH_DDS
+  RunDistributedArgs dds;  // distributed: --domain, --profiles, -v ...
+#endif
 };
 
 double NowUs() {
@@ -77,10 +89,15 @@ class Progress {
   int last_decile_ = -1;
 };
 
-core::RunSummary RunOne(const core::Scenario& s, std::uint64_t seed, bool perturb) {
+// One in-process run. With a record, its steps are kept and written under
+// `record_mu` once it is done (the runs of a study run in parallel; SQLite
+// takes one writer at a time).
+core::RunSummary RunOne(const core::Scenario& s, std::uint64_t seed, bool perturb, const std::string& record,
+                        std::mutex& record_mu) {
   std::vector<double> compute;
   core::RunOptions o;
-  o.keep_states = false;
+  o.keep_states = !record.empty();
+  o.keep_decisions = !record.empty();
   o.perturb = perturb;
   o.now_us = NowUs;
   const core::RunResult r = core::RunInProcess(s, seed, o, [&](const core::StepRecord& rec) {
@@ -90,14 +107,125 @@ core::RunSummary RunOne(const core::Scenario& s, std::uint64_t seed, bool pertur
       if (rec.compute_us[a] > 0.0) compute.push_back(rec.compute_us[a]);
     }
   });
+  if (!record.empty()) {
+    std::lock_guard<std::mutex> lock(record_mu);
+    core::RunOptions replay = o;
+    RunRecorder recorder(record, s, seed, replay);
+    const auto add = recorder.OnStep();
+    for (const core::StepRecord& rec : r.steps) add(rec);
+    recorder.Finish(r);
+  }
   return core::Summarize(r.outcome, std::move(compute));
 }
 
+// What one recorded run contributes to the table, from the run record.
+core::RunSummary SummaryFromRecord(const record::RecordReader& reader, std::int64_t run_id) {
+  const record::RunRow run = reader.Run(run_id);
+  if (!run.outcome) throw std::runtime_error("run " + std::to_string(run_id) + " of " + reader.path() + " has no outcome");
+  core::RunSummary s;
+  s.seed = run.seed;
+  s.agents = run.agent_count;
+  s.collisions = run.outcome->collisions;
+  s.waypoints_reached = run.outcome->waypoints_reached;
+  s.waypoints_total = run.waypoints_total;
+  s.state_hash = std::stoull(run.outcome->state_hash, nullptr, 16);
+  for (const record::AgentRow& a : reader.Agents(run_id)) {
+    if (a.collisions > 0) ++s.agents_in_collision;
+  }
+  const auto pairs = reader.Pairs(run_id);
+  s.min_clearance_m = pairs.empty() ? 0.0 : pairs.front().min_clearance_m;
+  for (const auto& p : pairs) s.min_clearance_m = std::min(s.min_clearance_m, p.min_clearance_m);
+  for (const core::StepRecord& rec : reader.Steps(run_id)) {
+    if (rec.step == 0) continue;
+    for (double us : rec.compute_us) {
+      if (us > 0.0) s.compute_us.push_back(us);
+    }
+  }
+  return s;
+}
+
+int PrintTable(const Options& opt, std::vector<TableRow>& rows,
+               const std::vector<std::vector<core::RunSummary>>& results, const std::string& how, double wall_s);
+
+#ifdef UAVSIM_WITH_DDS
+// Distributed: per scenario and mode, one set of processes (the monitor, an
+// agent process per agent, the world) serves all the runs, so discovery is
+// paid once per cell. The monitor writes every run into the run record
+// (a temporary one without --record); the table is computed from it, and
+// each run's recorded hash is checked against the world's.
+int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& cells,
+                        std::vector<std::vector<core::RunSummary>>& results) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::temp_directory_path() / ("uavsim-montecarlo-" + std::to_string(::getpid()));
+  struct Cleanup {
+    fs::path path;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } cleanup{tmp};
+  fs::create_directories(tmp);
+  const std::string record = opt.record.empty() ? (tmp / "runs.db").string() : opt.record;
+  Progress progress(cells.size() * opt.runs);
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const std::string path = (tmp / ("cell-" + std::to_string(c) + ".yaml")).string();
+    {
+      std::ofstream f(path);
+      f << loader::ScenarioToYaml(cells[c]);
+      if (!f) throw std::runtime_error("cannot write " + path);
+    }
+    RunDistributedArgs a = opt.dds;
+    a.scenario_path = path;
+    a.seed = opt.seed;
+    a.runs = static_cast<std::uint32_t>(opt.runs);
+    a.perturb = !opt.no_perturb;
+    a.record_path = record;
+    a.out_dir = (tmp / "out").string();
+    a.step_progress = false;
+    std::vector<OutcomeFields> outcomes;
+    const int rc = LaunchDistributed(a, outcomes, [&](const OutcomeFields&) { progress.Tick(); });
+    if (rc != 0 || outcomes.size() != opt.runs) {
+      std::cerr << "uavsim montecarlo: " << cells[c].name << ": the distributed study stopped after "
+                << outcomes.size() << " of " << opt.runs << " runs (exit " << rc << ")\n";
+      return rc != 0 ? rc : 1;
+    }
+    const record::RecordReader reader(record);
+    std::map<std::string, std::int64_t> by_source;
+    for (const record::RunRow& row : reader.Runs()) by_source[row.source_run_id] = row.run_id;
+    for (std::uint64_t i = 0; i < opt.runs; ++i) {
+      OutcomeFields& o = outcomes[i];
+      const auto it = by_source.find(o["run"]);
+      if (it == by_source.end()) {
+        std::cerr << "uavsim montecarlo: run " << o["run"] << " (seed " << o["seed"] << ") is not in " << record << "\n";
+        return 1;
+      }
+      core::RunSummary summary = SummaryFromRecord(reader, it->second);
+      char hex[17];
+      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(summary.state_hash));
+      if (o["state_hash"] != hex || o["seed"] != std::to_string(opt.seed + i)) {
+        std::cerr << "uavsim montecarlo: run " << o["run"] << ": the record says seed " << summary.seed << " hash "
+                  << hex << ", the world seed " << o["seed"] << " hash " << o["state_hash"] << "\n";
+        return 1;
+      }
+      const auto gaps = reader.Gaps(it->second);
+      if (!gaps.empty()) {
+        std::cerr << "uavsim montecarlo: warning: run " << o["run"] << " (seed " << o["seed"] << ") has "
+                  << gaps.size() << " gap(s) in " << record << "; its compute times are partial\n";
+      }
+      results[c][i] = std::move(summary);
+    }
+  }
+  return 0;
+}
+#endif
+
 int Run(const Options& opt) {
+#ifndef UAVSIM_WITH_DDS
   if (!opt.in_process) {
     std::cerr << "uavsim montecarlo: only --in-process is available in this build\n";
     return 2;
   }
+#endif
   const std::vector<std::string> modes = SplitModes(opt.modes);
   if (modes.empty()) {
     std::cerr << "uavsim montecarlo: --modes is empty\n";
@@ -133,6 +261,14 @@ int Run(const Options& opt) {
     }
   }
   std::vector<std::vector<core::RunSummary>> results(cells.size(), std::vector<core::RunSummary>(opt.runs));
+#ifdef UAVSIM_WITH_DDS
+  if (!opt.in_process) {
+    const double start_us = NowUs();
+    const int rc = RunDistributedStudy(opt, cells, results);
+    if (rc != 0) return rc;
+    return PrintTable(opt, rows, results, "distributed (an agent process per agent)", (NowUs() - start_us) * 1e-6);
+  }
+#endif
   std::vector<Job> jobs;
   for (std::size_t c = 0; c < cells.size(); ++c) {
     for (std::uint64_t i = 0; i < opt.runs; ++i) jobs.push_back({c, i});
@@ -141,11 +277,13 @@ int Run(const Options& opt) {
   Progress progress(jobs.size());
   std::atomic<std::size_t> next{0};
   std::mutex err_mu;
+  std::mutex record_mu;
   std::string error;
   auto worker = [&]() {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
-        results[jobs[j].cell][jobs[j].run] = RunOne(cells[jobs[j].cell], opt.seed + jobs[j].run, !opt.no_perturb);
+        results[jobs[j].cell][jobs[j].run] =
+            RunOne(cells[jobs[j].cell], opt.seed + jobs[j].run, !opt.no_perturb, opt.record, record_mu);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(err_mu);
         error = e.what();
@@ -160,12 +298,20 @@ int Run(const Options& opt) {
     std::cerr << "uavsim montecarlo: a run failed: " << error << "\n";
     return 1;
   }
-  for (std::size_t c = 0; c < cells.size(); ++c) rows[c].stats = core::Aggregate(results[c]);
+  return PrintTable(opt, rows, results, "in-process on " + std::to_string(threads) + " threads",
+                    progress.ElapsedS());
+}
 
+int PrintTable(const Options& opt, std::vector<TableRow>& rows,
+               const std::vector<std::vector<core::RunSummary>>& results, const std::string& how, double wall_s) {
+  for (std::size_t c = 0; c < rows.size(); ++c) rows[c].stats = core::Aggregate(results[c]);
   std::ostringstream header;
   header << "Monte Carlo: " << opt.runs << " runs per scenario and mode, seeds " << opt.seed << ".."
-         << opt.seed + opt.runs - 1 << (opt.no_perturb ? ", unperturbed" : ", perturbed initial states")
-         << ", in-process on " << threads << " threads, " << progress.ElapsedS() << " s wall\n\n";
+         << opt.seed + opt.runs - 1 << (opt.no_perturb ? ", unperturbed" : ", perturbed initial states") << ", "
+         << how;
+  if (wall_s > 0.0) header << ", " << wall_s << " s wall";
+  if (!opt.record.empty()) header << "; runs recorded in " << opt.record;
+  header << "\n\n";
   const std::string table = header.str() + FormatMarkdownTable(rows);
   std::cout << table;
   if (!opt.markdown.empty()) {
@@ -192,10 +338,18 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
   cmd->add_option("--runs", opt->runs, "Runs per scenario and mode")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
   cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")->capture_default_str();
-  cmd->add_flag("--in-process", opt->in_process, "Run in this process on all cores");
+  cmd->add_flag("--in-process", opt->in_process,
+                "Run in this process on all cores (default: distributed, an agent process per agent)");
   cmd->add_option("--jobs", opt->jobs, "Threads (default: all cores)");
   cmd->add_option("--markdown", opt->markdown, "Also write the table to this Markdown file");
   cmd->add_flag("--no-perturb", opt->no_perturb, "Do not perturb the initial states (noise only)");
+  cmd->add_option("--record", opt->record, "Write every run into this SQLite run record (created or appended to)");
+#ifdef UAVSIM_WITH_DDS
+  cmd->add_option("--domain", opt->dds.domain_id, "Distributed: DDS domain id (default: from the pid, 1..200)")
+      ->check(CLI::Range(0, 232));
+  dds::AddSharedNodeOptions(*cmd, opt->dds.node);
+  cmd->add_flag("-v", opt->dds.verbosity, "Distributed: more output from the processes (repeatable)");
+#endif
   return [cmd, opt]() { return *cmd ? Run(*opt) : -1; };
 }
 

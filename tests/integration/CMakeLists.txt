@@ -39,6 +39,11 @@ endif()
 # A monitor killed with SIGKILL mid-run leaves a valid record with every
 # committed step (domain 183).
 if(TARGET uavsim)
+  # Distributed Monte Carlo equals the in-process study (domain 150).
+  add_test(NAME montecarlo_distributed_matches_in_process COMMAND sh
+    ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_distributed_test.sh $<TARGET_FILE:uavsim>
+    ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml 150 ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_distributed)
+  set_tests_properties(montecarlo_distributed_matches_in_process PROPERTIES TIMEOUT 300 LABELS integration)
   add_test(NAME dds_record_monitor_killed COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_monitor_kill_test.sh
     $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml 183
     ${CMAKE_CURRENT_BINARY_DIR}/dds_monitor_killed.db ${CMAKE_CURRENT_BINARY_DIR}/out/dds_monitor_killed 3)
