@@ -68,12 +68,15 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
+    <!-- The reader keeps 16 per agent: a monitor starved of CPU for longer
+         than a run (Monte Carlo serves runs back to back) must still see
+         every run's assignment, not only the latest. -->
     <data_reader profile_name="uavsim.assign.reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples><max_instances>256</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples>4096</max_samples><max_instances>256</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
