@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   run->add_flag("--in-process", in_process, "Run every agent in this process (the reference simulator)");
   bool perturb = false;
   run->add_flag("--perturb", perturb,
-                "Perturb the initial states from the seed, as Monte-Carlo run 'seed' does (in-process only)");
+                "Perturb the initial states from the seed, as Monte-Carlo run 'seed' does");
   std::string record_path;
   run->add_option("--record", record_path, "Also write the run into this run record (SQLite; created or appended to)");
 #ifdef UAVSIM_WITH_DDS
@@ -102,12 +102,7 @@ int main(int argc, char** argv) {
     if (*run) {
 #ifdef UAVSIM_WITH_DDS
       if (!in_process) {
-        if (perturb) {
-          // Not silently ignored: the distributed path has no perturbation
-          // switch yet.
-          std::cerr << "uavsim run: --perturb is only available with --in-process\n";
-          return 2;
-        }
+        dds_args.perturb = perturb;
         dds_args.scenario_path = run_path;
         dds_args.record_path = record_path;  // the monitor writes the run record
         return cli::RunDistributed(dds_args);
