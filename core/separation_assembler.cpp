@@ -8,6 +8,13 @@ void SeparationAssembler::SetScenario(const Scenario& scenario) {
   if (!scenario_) scenario_ = scenario;
 }
 
+void SeparationAssembler::StartAt(std::uint64_t step) {
+  if (step <= next_step_) return;
+  next_step_ = step;
+  ticks_.erase(ticks_.begin(), ticks_.lower_bound(step));
+  states_.erase(states_.begin(), states_.lower_bound(step));
+}
+
 void SeparationAssembler::AddTick(std::uint64_t step, std::vector<std::uint32_t> active) {
   if (step < next_step_) return;
   ticks_[step] = std::move(active);

@@ -31,6 +31,9 @@ class SeparationAssembler {
 
   explicit SeparationAssembler(double gap_after_s) : gap_after_s_(gap_after_s) {}
 
+  // Steps before `step` were measured elsewhere (a monitor restarted mid-run
+  // continues its predecessor's record): not measured, not gaps.
+  void StartAt(std::uint64_t step);
   // Until the scenario is known, ticks and states are only kept.
   void SetScenario(const Scenario& scenario);
   bool has_scenario() const { return scenario_.has_value(); }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "loader/scenario_loader.hpp"
+#include "record/record_reader.hpp"
 
 namespace uavsim::monitor {
 
@@ -51,12 +52,40 @@ void DbRecorder::BeginRun(const RunInfo& info) {
   ri.source_run_id = Hex(info.run_id);
   ri.software_version = UAVSIM_VERSION;
   ri.git_revision = UAVSIM_GIT_REVISION;
-  r.record_id = writer_.BeginRun(*r.scenario, ri);
-  // Step 0: the initial states every agent must start from (the world
-  // checks each agent's state 0 against them bit for bit).
-  r.current = core::InitialStates(*r.scenario, info.seed, info.perturb);
-  WriteStep(r, core::StepRecord{0, r.current, {}, std::vector<double>(r.current.size(), 0.0)});
+  const std::vector<core::Event> early = std::move(r.early_events);
+  r.early_events.clear();
+  if (!Resume(info, r)) {
+    r.record_id = writer_.BeginRun(*r.scenario, ri);
+    // Step 0: the initial states every agent must start from (the world
+    // checks each agent's state 0 against them bit for bit).
+    r.current = core::InitialStates(*r.scenario, info.seed, info.perturb);
+    WriteStep(r, core::StepRecord{0, r.current, {}, std::vector<double>(r.current.size(), 0.0)});
+  }
+  for (const core::Event& e : early) RecordEvent(info.run_id, e);
   WriteCompleteSteps(info.run_id, r);
+}
+
+bool DbRecorder::Resume(const RunInfo& info, Run& r) {
+  const record::RecordReader reader(writer_.path());
+  for (const record::RunRow& row : reader.Runs()) {
+    if (row.source_run_id != Hex(info.run_id) || row.status != "running") continue;
+    const std::vector<core::StepRecord> steps = reader.Steps(row.run_id);
+    if (steps.empty() || steps.back().states.size() != r.scenario->agents.size()) continue;
+    for (const core::StepRecord& rec : steps) r.hasher.Add(rec.step, rec.states);
+    r.record_id = row.run_id;
+    r.current = steps.back().states;
+    r.next_step = steps.back().step + 1;
+    r.recorded_events = reader.Events(row.run_id);
+    for (const core::Event& e : r.recorded_events) {
+      if (e.type == core::EventType::kLost) r.lost[e.agent_a] = e.step;
+    }
+    writer_.ResumeRun(row.run_id, *r.scenario, steps.back().step, r.current);
+    std::fprintf(stderr, "uavsim-monitor: run %s: continuing record run %lld after its last committed step %llu\n",
+                 Hex(info.run_id).c_str(), static_cast<long long>(row.run_id),
+                 static_cast<unsigned long long>(steps.back().step));
+    return true;
+  }
+  return false;
 }
 
 void DbRecorder::RecordSeparations(std::uint64_t, std::uint64_t, double, const std::vector<core::PairSeparation>&) {
@@ -68,7 +97,17 @@ void DbRecorder::RecordEvent(std::uint64_t run_id, const core::Event& event) {
   if (event.type == core::EventType::kLost) r.lost[event.agent_a] = event.step;
   // Like the in-process record: the end of the run is the runs row, not an
   // event.
-  if (r.scenario && event.type != core::EventType::kRunEnded) writer_.AddEvents(r.record_id, {event});
+  const auto same = [&](const core::Event& e) {
+    return e.type == event.type && e.step == event.step && e.agent_a == event.agent_a && e.agent_b == event.agent_b &&
+           e.index == event.index && e.time_s == event.time_s;
+  };
+  // A resumed run gets the world's recent events again: skip those recorded.
+  const bool recorded = std::any_of(r.recorded_events.begin(), r.recorded_events.end(), same);
+  if (!r.scenario) {
+    r.early_events.push_back(event);  // written at BeginRun
+    return;
+  }
+  if (!recorded && event.type != core::EventType::kRunEnded) writer_.AddEvents(r.record_id, {event});
   WriteCompleteSteps(run_id, r);
 }
 

@@ -14,6 +14,12 @@
 // is. Events are the world's, except `run_ended` (as in-process, the end is
 // in the runs row). Compute times and decisions are the agents' own, as
 // their state samples carry them (decisions and commands tables).
+// A monitor restarted mid-run (same --record file) continues the run the
+// killed one left 'running': it reads the committed steps back (states,
+// hash, events) and goes on from the last committed step with the states
+// the agents' writers still hold (TRANSIENT_LOCAL, 256 steps deep) and the
+// events the world's writer still holds; what cannot be recovered is
+// recorded as a gap.
 // Throws record::RecordError from the constructor if `path` is not a record.
 #pragma once
 
@@ -60,7 +66,11 @@ class DbRecorder : public RunRecorder {
     std::map<std::uint32_t, std::uint64_t> lost;  // agent -> step it was declared lost at
     std::optional<core::Outcome> outcome;         // came, not written yet
     core::StateHasher hasher;
+    std::vector<core::Event> recorded_events;     // already in the record (resumed run)
+    std::vector<core::Event> early_events;        // came before BeginRun
   };
+  // A run of this world run id left 'running' by an earlier monitor: continue it.
+  bool Resume(const RunInfo& info, Run& r);
   void WriteCompleteSteps(std::uint64_t run_id, Run& r);
   void WriteStep(Run& r, const core::StepRecord& rec);
   void FinishIfDone(std::uint64_t run_id, Run& r);

@@ -73,18 +73,39 @@ FileRecorder::Files& FileRecorder::Open(std::uint64_t run_id) {
   std::error_code ec;
   fs::create_directories(d, ec);
   if (ec) throw std::runtime_error("cannot create " + d + ": " + ec.message());
+  // Appended to, never truncated: a monitor restarted mid-run (or one that
+  // gets an old run's events again) keeps what its predecessor wrote.
+  const auto open = [&](const std::string& name, const char* header) {
+    const std::string path = d + "/" + name;
+    const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;
+    std::FILE* f = std::fopen(path.c_str(), "a");
+    if (!f) throw std::runtime_error("cannot open " + path);
+    if (fresh) WriteOrThrow(f, header, path);
+    return f;
+  };
   Files f;
-  f.separations = std::fopen((d + "/separations.csv").c_str(), "w");
-  f.events = std::fopen((d + "/events.csv").c_str(), "w");
-  if (!f.separations || !f.events) throw std::runtime_error("cannot open the CSV files in " + d);
-  WriteOrThrow(f.separations, "step,time_s,agent_a,agent_b,distance_m,clearance_m\n", d + "/separations.csv");
-  WriteOrThrow(f.events, "type,step,time_s,agent_a,agent_b,index,distance_m\n", d + "/events.csv");
+  f.separations = open("separations.csv", "step,time_s,agent_a,agent_b,distance_m,clearance_m\n");
+  f.events = open("events.csv", "type,step,time_s,agent_a,agent_b,index,distance_m\n");
   return runs_.emplace(run_id, f).first->second;
+}
+
+std::optional<std::uint64_t> FileRecorder::LastRecordedStep(std::uint64_t run_id) const {
+  std::FILE* f = std::fopen((Location(run_id) + "/separations.csv").c_str(), "r");
+  if (!f) return std::nullopt;
+  std::optional<std::uint64_t> last;
+  char line[512];
+  while (std::fgets(line, sizeof line, f)) {
+    unsigned long long step = 0;
+    if (std::sscanf(line, "%llu,", &step) == 1) last = step;
+  }
+  std::fclose(f);
+  return last;
 }
 
 void FileRecorder::BeginRun(const RunInfo& info) {
   Open(info.run_id);
   const std::string path = Location(info.run_id) + "/scenario.yaml";
+  if (fs::exists(path)) return;  // a restarted monitor: written by its predecessor
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot open " + path);
   WriteOrThrow(f, info.scenario_yaml, path);

@@ -3,7 +3,9 @@
 //   <dir>/run-<run id hex>/separations.csv   step,time_s,agent_a,agent_b,distance_m,clearance_m
 //   <dir>/run-<run id hex>/events.csv        type,step,time_s,agent_a,agent_b,index,distance_m
 //   <dir>/run-<run id hex>/summary.json      the outcome and every event
-// CSV lines are flushed to the kernel as they are written; summary.json is
+// CSV files are appended to (a monitor restarted mid-run continues them and
+// measures from the step after the last one recorded); CSV lines are
+// flushed to the kernel as they are written; summary.json is
 // written to a temporary file and renamed, so it is either whole or absent.
 // Throws std::runtime_error naming the path when a file cannot be written.
 #pragma once
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "monitor/run_recorder.hpp"
@@ -28,6 +31,7 @@ class FileRecorder : public RunRecorder {
   void RecordEvent(std::uint64_t run_id, const core::Event& event) override;
   void RecordSummary(std::uint64_t run_id, const RunSummary& summary) override;
   std::string Location(std::uint64_t run_id) const override;
+  std::optional<std::uint64_t> LastRecordedStep(std::uint64_t run_id) const override;
 
  private:
   struct Files {

@@ -123,6 +123,10 @@ void MonitorNode::HandleAssigns() {
     r.info.scenario_yaml = a.scenario_yaml();
     r.info.perturb = a.perturb();
     r.steps.SetScenario(*r.scenario);
+    if (const auto last = recorder_->LastRecordedStep(a.run_id())) {
+      log().warn("run {:016x}: continuing a record that holds steps up to {}", a.run_id(), *last);
+      r.steps.StartAt(*last + 1);
+    }
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
     last_tick_at_ = Clock::now();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +49,10 @@ class RunRecorder {
   virtual void RecordState(std::uint64_t /*run_id*/, std::uint64_t /*step*/, const core::AgentState& /*state*/,
                            double /*compute_time_s*/, const core::Decision& /*decision*/) {}
   virtual void RecordSummary(std::uint64_t run_id, const RunSummary& summary) = 0;
+  // The last step whose separations a previous monitor recorded for
+  // `run_id` (restarted mid-run), if the recorder measures separations from
+  // the monitor (RecordSeparations) and has any.
+  virtual std::optional<std::uint64_t> LastRecordedStep(std::uint64_t /*run_id*/) const { return std::nullopt; }
   // Where the record of `run_id` is (for logs).
   virtual std::string Location(std::uint64_t run_id) const = 0;
   // True while the summary of `run_id` came but some of its states are

@@ -161,6 +161,23 @@ std::int64_t RecordWriter::BeginRun(const core::Scenario& scenario, const RunInf
   return run_id;
 }
 
+void RecordWriter::ResumeRun(std::int64_t run_id, const core::Scenario& scenario, std::uint64_t last_step,
+                             const std::vector<core::AgentState>& last_states) {
+  Statement q(impl_->db, "SELECT status FROM runs WHERE run_id = ?");
+  q.Bind(1, run_id);
+  if (!q.Step()) throw std::invalid_argument("RecordWriter::ResumeRun: run " + std::to_string(run_id) + " is not in " + path_);
+  const std::string status = q.Text(0);
+  if (status != "running") {
+    throw std::invalid_argument("RecordWriter::ResumeRun: run " + std::to_string(run_id) + " is " + status +
+                                ", not running");
+  }
+  if (last_states.size() != scenario.agents.size()) {
+    throw std::invalid_argument("RecordWriter::ResumeRun: " + std::to_string(last_states.size()) +
+                                " last states for " + std::to_string(scenario.agents.size()) + " agents");
+  }
+  runs_[run_id] = OpenRun{scenario, last_step, last_step, last_states};
+}
+
 void RecordWriter::AddStep(std::int64_t run_id, const core::StepRecord& rec) {
   OpenRun& run = Find(run_id, "AddStep");
   const std::size_t n = run.scenario.agents.size();

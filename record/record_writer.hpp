@@ -70,6 +70,14 @@ class RecordWriter {
   // the separations of every step.
   std::int64_t BeginRun(const core::Scenario& scenario, const RunInfo& info);
 
+  // Continues run `run_id`, begun by an earlier writer (e.g. a monitor that
+  // was killed) whose last committed step is `last_step` with `last_states`:
+  // further AddStep calls continue from there, a hole is recorded as a gap.
+  // Throws std::invalid_argument if the run is not in the record or not
+  // 'running'.
+  void ResumeRun(std::int64_t run_id, const core::Scenario& scenario, std::uint64_t last_step,
+                 const std::vector<core::AgentState>& last_states);
+
   // The states of step `rec.step` (every agent, id order), their compute
   // times (empty = not measured) and the decisions that produced them (empty
   // = not recorded), plus the separations of the step. Steps must increase;

@@ -173,15 +173,18 @@
       </qos>
     </data_reader>
 
-    <!-- event: world -> all; every event must reach the monitor. -->
+    <!-- event: world -> all; every event must reach the monitor. The world
+         keeps its last 1000 events (TRANSIENT_LOCAL) so that a monitor
+         restarted mid-run gets those its killed predecessor had not
+         committed yet (the SQLite recorder skips what it already holds). -->
     <data_writer profile_name="uavsim.event.writer">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>10000</max_samples></resourceLimitsQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos>
+        <resourceLimitsQos><max_samples>1000</max_samples></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="uavsim.event.reader">
@@ -191,7 +194,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
 

@@ -44,6 +44,17 @@ if(TARGET uavsim)
     ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_distributed_test.sh $<TARGET_FILE:uavsim>
     ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml 150 ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_distributed)
   set_tests_properties(montecarlo_distributed_matches_in_process PROPERTIES TIMEOUT 300 LABELS integration)
+  # A monitor SIGKILLed and restarted mid-run continues the record exactly
+  # (domains 151, 152).
+  set(restart_domain 151)
+  foreach(mode db file)
+    add_test(NAME dds_monitor_restart_${mode} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_monitor_restart_test.sh
+      ${mode} ${PROJECT_BINARY_DIR}/bin $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml
+      ${PROJECT_SOURCE_DIR}/config/checks/s3_concentric.yaml ${restart_domain}
+      ${CMAKE_CURRENT_BINARY_DIR}/monitor_restart_${mode})
+    set_tests_properties(dds_monitor_restart_${mode} PROPERTIES TIMEOUT 180 LABELS integration)
+    math(EXPR restart_domain "${restart_domain} + 1")
+  endforeach()
   add_test(NAME dds_record_monitor_killed COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_monitor_kill_test.sh
     $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml 183
     ${CMAKE_CURRENT_BINARY_DIR}/dds_monitor_killed.db ${CMAKE_CURRENT_BINARY_DIR}/out/dds_monitor_killed 3)
