@@ -2,7 +2,7 @@
 # conversions to and from core, validation of incoming samples; plus the
 # process support shared by world, agent and monitor.
 # The shared node options, without Fast DDS (the launcher forwards them).
-add_library(uavsim_node_options STATIC node_options.cpp)
+add_library(uavsim_node_options STATIC node_options.cpp address_list.cpp)
 target_include_directories(uavsim_node_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavsim_node_options PUBLIC CLI11::CLI11 PRIVATE uavsim_warnings)
 
@@ -12,6 +12,7 @@ add_library(uavsim_dds STATIC
   profiles.cpp
   qos_log.cpp
   participant.cpp
+  discovery.cpp
   conversions.cpp
   validation.cpp
   node_support.cpp

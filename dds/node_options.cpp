@@ -1,12 +1,43 @@
 #include "dds/node_options.hpp"
 
+#include "dds/address_list.hpp"
+
 namespace uavsim::dds {
+
+namespace {
+
+CLI::Validator AddressListValidator(std::uint16_t default_port) {
+  return CLI::Validator(
+      [default_port](std::string& text) -> std::string {
+        try {
+          ParseAddressList(text, default_port);
+          return "";
+        } catch (const AddressError& e) {
+          return e.what();
+        }
+      },
+      "HOST[:PORT][,...]");
+}
+
+}  // namespace
 
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options) {
   app.add_option("--profiles", options.profiles,
                  "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or "
                  "source config/dds/uavsim_profiles.xml)")
       ->check(CLI::ExistingFile);
+  auto* server =
+      app.add_option("--discovery-server", options.discovery_server,
+                     "Discover through Fast DDS Discovery Server(s) HOST[:PORT][,...] (port default 11811; "
+                     "entry i is the server started with `fastdds discovery -i i`); UDP only")
+          ->envname("UAVSIM_DISCOVERY_SERVER")
+          ->check(AddressListValidator(kDefaultDiscoveryServerPort));
+  app.add_option("--peers", options.peers,
+                 "Discover by unicast to these initial peers HOST[:PORT][,...] (list every host of the run; "
+                 "without a port, the domain's well-known discovery ports); UDP only")
+      ->envname("UAVSIM_PEERS")
+      ->check(AddressListValidator(0))
+      ->excludes(server);
 }
 
 std::vector<std::string> ForwardedNodeArgs(const NodeOptions& options) {
@@ -14,6 +45,14 @@ std::vector<std::string> ForwardedNodeArgs(const NodeOptions& options) {
   if (!options.profiles.empty()) {
     args.push_back("--profiles");
     args.push_back(options.profiles);
+  }
+  if (!options.discovery_server.empty()) {
+    args.push_back("--discovery-server");
+    args.push_back(options.discovery_server);
+  }
+  if (!options.peers.empty()) {
+    args.push_back("--peers");
+    args.push_back(options.peers);
   }
   return args;
 }

@@ -16,10 +16,16 @@ struct NodeOptions {
   int domain_id = 0;
   std::string profiles;           // XML profiles file ("" = resolve)
   std::string log_level = "info";
+  // Multi-host discovery (dds/discovery.hpp), at most one of the two; both
+  // empty = the default profile (multicast discovery, shared memory + UDP).
+  std::string discovery_server;   // HOST[:PORT][,...]: Discovery Server client, UDP only
+  std::string peers;              // HOST[:PORT][,...]: initial peers, UDP only
 };
 
 // Adds the options of NodeOptions that every child of a run shares (all but
-// the domain id and the log level): --profiles, ...
+// the domain id and the log level): --profiles, --discovery-server
+// (env UAVSIM_DISCOVERY_SERVER), --peers (env UAVSIM_PEERS). A bad address
+// is a parse error naming the entry (the processes exit 2).
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options);
 
 // The command-line arguments that give a child process the shared settings

@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "dds/dds_error.hpp"
+#include "dds/discovery.hpp"
 #include "dds/guid.hpp"
 #include "dds/profiles.hpp"
 #include "dds/qos_log.hpp"
@@ -20,8 +21,13 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
   }
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos;
-  CheckRc(factory->get_participant_qos_from_profile(kParticipantProfile, qos),
-          std::string("get_participant_qos_from_profile(") + kParticipantProfile + ")");
+  const char* profile = ParticipantProfileFor(options);
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw ProfileError(std::string("participant profile '") + profile +
+                       "' not loaded (missing from the profiles file, or invalid: see the Fast DDS log)");
+  }
+  const std::string discovery = ApplyDiscovery(options, domain_id, qos);
+  if (!discovery.empty()) log_.info("discovery: {}", discovery);
   qos.name(name);
   participant_ = CheckCreated(factory->create_participant(domain_id, qos),
                               "create_participant(domain " + std::to_string(domain_id) + ")");

@@ -25,6 +25,57 @@
       </rtps>
     </participant>
 
+    <!-- Multi-host discovery (dds/discovery.hpp): `--discovery-server
+         HOST[:PORT],...` (env UAVSIM_DISCOVERY_SERVER) selects
+         uavsim.participant.discovery_client, `--peers HOST[:PORT],...` (env
+         UAVSIM_PEERS) uavsim.participant.initial_peers; the addresses come
+         from the option. Both are UDPv4 only: shared memory would bypass the
+         network (containers or namespaces with a separate /dev/shm discover
+         each other and then exchange nothing), and a process refuses a
+         multi-host profile that is not UDP only. maxInitialPeersRange: a peer
+         given without a port is tried on the discovery ports of the first 32
+         participants of the domain on that host. -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>uavsim.udpv4</transport_id>
+        <type>UDPv4</type>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="uavsim.participant.discovery_client">
+      <rtps>
+        <userTransports><transport_id>uavsim.udpv4</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <!-- Ping the servers every 0.2 s until matched (default 0.45 s). -->
+            <clientAnnouncementPeriod><sec>0</sec><nanosec>200000000</nanosec></clientAnnouncementPeriod>
+            <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <participant profile_name="uavsim.participant.initial_peers">
+      <rtps>
+        <userTransports><transport_id>uavsim.udpv4</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+            <initialAnnouncements>
+              <count>10</count>
+              <period><sec>0</sec><nanosec>100000000</nanosec></period>
+            </initialAnnouncements>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- join: agent/monitor -> world, keyed by instance id; a late world still
          sees who is there. -->
     <data_writer profile_name="uavsim.join.writer">
