@@ -25,9 +25,9 @@
       </rtps>
     </participant>
 
-    <!-- Multi-host discovery (dds/discovery.hpp): `--discovery-server
-         HOST[:PORT],...` (env UAVSIM_DISCOVERY_SERVER) selects
-         uavsim.participant.discovery_client, `--peers HOST[:PORT],...` (env
+    <!-- Multi-host discovery (dds/discovery.hpp): the discovery-server option
+         (HOST[:PORT],...) (env UAVSIM_DISCOVERY_SERVER) selects
+         uavsim.participant.discovery_client, the peers option (HOST[:PORT],...) (env
          UAVSIM_PEERS) uavsim.participant.initial_peers; the addresses come
          from the option. Both are UDPv4 only: shared memory would bypass the
          network (containers or namespaces with a separate /dev/shm discover

@@ -1,0 +1,20 @@
+# Multi-host runs (issue 6): discovery settings without a network, a routed
+# network-namespace topology (root; skipped otherwise), and the container
+# files (compose, Dockerfile) checked without a container engine.
+# DDS domains 120..122.
+if(UAVSIM_BUILD_DDS)
+  add_executable(multihost_discovery_test discovery_test.cpp)
+  target_link_libraries(multihost_discovery_test PRIVATE uavsim_dds GTest::gtest_main uavsim_warnings)
+  target_compile_definitions(multihost_discovery_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(multihost_discovery_test TEST_PREFIX multihost. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS dds)
+endif()
+
+if(UAVSIM_BUILD_DDS AND TARGET uavsim)
+  # S3 across four namespaces on separate subnets behind a router: once with
+  # the Discovery Server, once with initial peers (domains 120, 121; 122 for
+  # the control run without multi-host discovery). Skipped (77) without root.
+  add_test(NAME multihost_netns_s3
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE_DIR:uavsim-world>
+      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} s3_concentric 120 ${CMAKE_CURRENT_BINARY_DIR}/netns)
+  set_tests_properties(multihost_netns_s3 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "integration;multihost")
+endif()
