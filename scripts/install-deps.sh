@@ -17,6 +17,8 @@ PACKAGES=(
   iproute2 procps python3
   # uavsim report (PNG plots of a run record)
   python3-matplotlib python3-numpy
+  # container files checked without an engine (docker-compose config, dockerfilelint from npm)
+  docker-compose npm
 )
 
 missing=()
@@ -26,15 +28,28 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
+# npm packages (global), installed only if missing.
+NPM_PACKAGES=(dockerfilelint)
+npm_missing=()
+for p in "${NPM_PACKAGES[@]}"; do
+  command -v "$p" >/dev/null 2>&1 || npm_missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ] && [ ${#npm_missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
   exit 0
 fi
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -ne 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+if [ ${#npm_missing[@]} -ne 0 ]; then
+  echo "install-deps: npm install -g ${npm_missing[*]}"
+  $SUDO npm install -g --no-fund --no-audit "${npm_missing[@]}"
+fi
 echo "install-deps: done"

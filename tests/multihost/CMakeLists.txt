@@ -18,3 +18,19 @@ if(UAVSIM_BUILD_DDS AND TARGET uavsim)
       $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} s3_concentric 120 ${CMAKE_CURRENT_BINARY_DIR}/netns)
   set_tests_properties(multihost_netns_s3 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "integration;multihost")
 endif()
+
+# docker/compose.yaml and docker/Dockerfile, without a container engine:
+# `docker-compose config -q` and the swarm's structure, dockerfilelint and
+# the stages, and the runtime packages against `ldd` of the built binaries.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(container_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/container_check.py)
+  add_test(NAME docker_compose_config COMMAND ${container_check} compose ${PROJECT_SOURCE_DIR})
+  add_test(NAME docker_dockerfile_lint COMMAND ${container_check} dockerfile ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docker_compose_config docker_dockerfile_lint PROPERTIES TIMEOUT 60 LABELS docker)
+  if(UAVSIM_BUILD_DDS AND TARGET uavsim)
+    add_test(NAME docker_runtime_packages COMMAND ${container_check} runtime-packages ${PROJECT_SOURCE_DIR}
+      $<TARGET_FILE:uavsim-world> $<TARGET_FILE:uavsim-agent> $<TARGET_FILE:uavsim-monitor> $<TARGET_FILE:uavsim>)
+    set_tests_properties(docker_runtime_packages PROPERTIES TIMEOUT 60 LABELS docker)
+  endif()
+endif()

@@ -290,8 +290,9 @@ else
   log "PASSED: control: without multi-host discovery the agents cannot join (world exit 4)"
 fi
 
-# 1. Discovery Server in h0, UDP only.
-ip netns exec "$world_host" "$ds_bin" -i 0 -l "$world_addr" -p "$ds_port" \
+# 1. Discovery Server in h0, UDP only, listening on every address of h0 (as
+#    in docker/compose.yaml); the clients are given h0's address.
+ip netns exec "$world_host" "$ds_bin" -i 0 -p "$ds_port" \
   -x "$ds_profile" >"$out/discovery_server.log" 2>&1 &
 ds_pid=$!
 pids+=($ds_pid)
