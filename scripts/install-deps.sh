@@ -18,8 +18,11 @@ PACKAGES=(
   # uavsim report (PNG plots of a run record)
   python3-matplotlib python3-numpy
   # container files checked without an engine (docker-compose config, dockerfilelint from npm)
-  docker-compose npm
+  docker-compose
 )
+# Debian's npm, unless an npm is already there (e.g. a nodejs package that
+# bundles it and conflicts with Debian's npm).
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
