@@ -254,6 +254,13 @@ show_logs() {
   done
 }
 
+# Seconds between the world's "waiting for" and "started" log lines.
+join_time() {
+  awk '/waiting for/ && !a { a = $1 } / started: / && !b { b = $1 }
+       function sec(t, p) { split(t, p, ":"); return p[1] * 3600 + p[2] * 60 + p[3] }
+       END { if (a && b) printf "%.2f", sec(b) - sec(a); else printf "?" }' "$1"
+}
+
 failures=0
 check_run() {
   local name=$1 domain=$2 leaked
@@ -275,7 +282,9 @@ check_run() {
     failures=$((failures + 1))
     return
   fi
-  log "PASSED: $name: state hash $hash = in-process, record checks pass, no shared-memory transport"
+  log "PASSED: $name: state hash $hash = in-process, record checks pass, no shared-memory transport;" \
+    "$(join_time "$out/$name/world.log") s from the world's start to its run's start (discovery and join)," \
+    "$(sed -n 's/.* wall (\([0-9.]*\) steps\/s).*/\1/p' "$out/$name/world.log") steps/s"
 }
 
 # 0. Control: default discovery (multicast) must not cross the router.
