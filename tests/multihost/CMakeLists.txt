@@ -1,7 +1,7 @@
 # Multi-host runs (issue 6): discovery settings without a network, a routed
 # network-namespace topology (root; skipped otherwise), and the container
 # files (compose, Dockerfile) checked without a container engine.
-# DDS domains 120..122.
+# DDS domains 120..124.
 if(UAVSIM_BUILD_DDS)
   add_executable(multihost_discovery_test discovery_test.cpp)
   target_link_libraries(multihost_discovery_test PRIVATE uavsim_dds GTest::gtest_main uavsim_warnings)
@@ -33,4 +33,13 @@ if(Python3_Interpreter_FOUND)
       $<TARGET_FILE:uavsim-world> $<TARGET_FILE:uavsim-agent> $<TARGET_FILE:uavsim-monitor> $<TARGET_FILE:uavsim>)
     set_tests_properties(docker_runtime_packages PROPERTIES TIMEOUT 60 LABELS docker)
   endif()
+endif()
+
+# `uavsim run --peers` / `--discovery-server` on this host: the children get
+# the options (UDP only) and fly S2 to its golden hash (domains 123, 124).
+if(UAVSIM_BUILD_DDS AND TARGET uavsim)
+  add_test(NAME multihost_run_forwarding
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_forwarding_test.sh $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 123
+      ${CMAKE_CURRENT_BINARY_DIR}/run_forwarding)
+  set_tests_properties(multihost_run_forwarding PROPERTIES TIMEOUT 150 LABELS "integration;multihost")
 endif()
