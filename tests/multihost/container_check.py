@@ -227,6 +227,14 @@ def check_dockerfile(src):
         ok(f"runtime user {users[-1]}")
     if not any(ins == "COPY" and f"--from={build[1]}" in a for _, ins, a in runtime[2]):
         fail(f"the runtime stage copies nothing from the build stage '{build[1]}'")
+    # The processes look for their profiles at <exe dir>/../share/uavsim/dds
+    # (dds/profiles.cpp); compose.yaml names files under share/uavsim.
+    build_runs = " ".join(a for _, ins, a in build[2] if ins == "RUN")
+    if not re.search(r"cp [^&]*/build/bin/uavsim-world[^&]* /opt/uavsim/bin/", build_runs) or \
+            not re.search(r"cp -r [^&]*config/dds[^&]* /opt/uavsim/share/uavsim/", build_runs):
+        fail("the image layout is not /opt/uavsim/bin + /opt/uavsim/share/uavsim/dds (profiles not found)")
+    else:
+        ok("binaries in /opt/uavsim/bin, profiles in /opt/uavsim/share/uavsim/dds")
 
 
 def path_candidates(lib):
