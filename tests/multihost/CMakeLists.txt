@@ -39,7 +39,8 @@ endif()
 # the options (UDP only) and fly S2 to its golden hash (domains 123, 124).
 if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   add_test(NAME multihost_run_forwarding
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_forwarding_test.sh $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 123
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_forwarding_test.sh $<TARGET_FILE:uavsim> $<TARGET_FILE_DIR:uavsim-world>
+      ${PROJECT_SOURCE_DIR} 123
       ${CMAKE_CURRENT_BINARY_DIR}/run_forwarding)
   set_tests_properties(multihost_run_forwarding PROPERTIES TIMEOUT 150 LABELS "integration;multihost")
 endif()

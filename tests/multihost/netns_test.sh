@@ -151,11 +151,29 @@ for ns in $(ip netns list 2>/dev/null | awk '{print $1}' | grep -E "^uvmh${domai
     ip netns del "$ns" 2>/dev/null
   fi
 done
-if ! ip netns add "$prefix-probe" 2>/dev/null; then
-  log "SKIPPED: 'ip netns add' failed (no permission to create network namespaces here)"
+# Probe what the topology needs (namespaces, a veth pair between two of
+# them, IP forwarding): lacking any of these rights is a skip, not a failure.
+probe() {
+  local err
+  if ! err=$(ip netns add "$prefix-pa" 2>&1); then echo "ip netns add: $err"; return 1; fi
+  if ! err=$(ip netns add "$prefix-pb" 2>&1); then echo "ip netns add: $err"; return 1; fi
+  if ! err=$(ip link add p0 netns "$prefix-pa" type veth peer name p1 netns "$prefix-pb" 2>&1); then
+    echo "ip link add type veth: $err"
+    return 1
+  fi
+  if ! err=$(ip netns exec "$prefix-pa" sysctl -q -w net.ipv4.ip_forward=1 2>&1); then
+    echo "sysctl net.ipv4.ip_forward in a namespace: $err"
+    return 1
+  fi
+}
+probe_error=$(probe)
+probe_rc=$?
+ip netns del "$prefix-pa" 2>/dev/null
+ip netns del "$prefix-pb" 2>/dev/null
+if [ "$probe_rc" -ne 0 ]; then
+  log "SKIPPED: no rights to build a namespace topology here ($probe_error)"
   exit $SKIP
 fi
-ip netns del "$prefix-probe"
 
 router="$prefix-r"
 hosts=("$prefix-h0" "$prefix-h1" "$prefix-h2" "$prefix-h3")

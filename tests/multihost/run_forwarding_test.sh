@@ -3,10 +3,11 @@
 # S2 on this host with --peers 127.0.0.1 (domain D) and with a Discovery
 # Server on 127.0.0.1 (domain D+1) must give the golden state hash, and no
 # shared-memory transport file of either domain may appear in /dev/shm (the
-# children used the UDP-only profiles, so they got the option).
-# Usage: run_forwarding_test.sh UAVSIM SOURCE_DIR DOMAIN OUT_DIR
+# children used the UDP-only profiles, so they got the option). Bad
+# addresses exit 2 with a message naming them, before any run starts.
+# Usage: run_forwarding_test.sh UAVSIM BIN_DIR SOURCE_DIR DOMAIN OUT_DIR
 set -u
-uavsim=$1 src=$2 domain=$3 out=$4
+uavsim=$1 bin=$2 src=$3 domain=$4 out=$5
 scenario=$src/config/scenarios/s2_head_on.yaml
 golden=$(sed -n 's/^state_hash: *"\([0-9a-f]*\)".*/\1/p' "$src/config/checks/s2_head_on.yaml")
 ds_port=$((11900 + domain))   # a port of our own (domains are per developer)
@@ -69,6 +70,27 @@ if [ -n "$before" ]; then
   echo "FAILED: transport files of domains $domain/$((domain + 1)) exist before the test: $before"
   exit 1
 fi
+
+# expect_usage_error NAME NEEDLE COMMAND...: exit 2 and NEEDLE on stderr.
+expect_usage_error() {
+  local name=$1 needle=$2 rc
+  shift 2
+  timeout 30 "$@" >"$out/$name.out" 2>"$out/$name.err" </dev/null
+  rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -qF -- "$needle" "$out/$name.err"; then
+    echo "FAILED: $name: exit $rc (want 2), stderr:"
+    cat "$out/$name.err"
+    failures=$((failures + 1))
+  else
+    echo "PASSED: $name: exit 2, $(grep -F -- "$needle" "$out/$name.err" | head -n 1)"
+  fi
+}
+expect_usage_error run_bad_peer '"10.0.0.300" is not an IPv4 address' \
+  "$uavsim" run "$scenario" --domain "$domain" --peers 127.0.0.1,10.0.0.300
+expect_usage_error agent_both 'excludes' \
+  "$bin/uavsim-agent" --domain "$domain" --peers 127.0.0.1 --discovery-server 127.0.0.1
+expect_usage_error agent_unresolvable 'cannot resolve host name "no-such-host.invalid"' \
+  "$bin/uavsim-agent" --domain "$domain" --discovery-server no-such-host.invalid:11811
 
 run_bounded peers "$domain" --peers 127.0.0.1
 check peers "$domain"
