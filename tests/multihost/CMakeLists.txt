@@ -1,7 +1,7 @@
 # Multi-host runs (issue 6): discovery settings without a network, a routed
 # network-namespace topology (root; skipped otherwise), and the container
 # files (compose, Dockerfile) checked without a container engine.
-# DDS domains 120..124.
+# DDS domains 120..127.
 if(UAVSIM_BUILD_DDS)
   add_executable(multihost_discovery_test discovery_test.cpp)
   target_link_libraries(multihost_discovery_test PRIVATE uavsim_dds GTest::gtest_main uavsim_warnings)
@@ -17,6 +17,11 @@ if(UAVSIM_BUILD_DDS AND TARGET uavsim)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE_DIR:uavsim-world>
       $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} s3_concentric 120 ${CMAKE_CURRENT_BINARY_DIR}/netns)
   set_tests_properties(multihost_netns_s3 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "integration;multihost")
+  # The same with 8 agents, several per host namespace (3, 3, 2): domains 125..127.
+  add_test(NAME multihost_netns_ring8
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE_DIR:uavsim-world>
+      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ring_8 125 ${CMAKE_CURRENT_BINARY_DIR}/netns_ring8)
+  set_tests_properties(multihost_netns_ring8 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "integration;multihost")
 endif()
 
 # docker/compose.yaml and docker/Dockerfile, without a container engine:

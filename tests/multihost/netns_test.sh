@@ -25,6 +25,8 @@
 # failure or interruption. Every wait is bounded.
 # Usage: netns_test.sh BIN_DIR UAVSIM SOURCE_DIR SCENARIO_NAME FIRST_DOMAIN OUT_DIR
 #   SCENARIO_NAME: config/scenarios/NAME.yaml, checked with config/checks/NAME.yaml
+#   if that exists (else with a checks file holding the in-process hash); its
+#   agents are spread round-robin over h1..h3
 #   domains FIRST_DOMAIN (discovery server), +1 (initial peers), +2 (control)
 set -u
 bin=$1 uavsim=$2 src=$3 name=$4 domain0=$5 out=$6
@@ -34,7 +36,6 @@ ds_profile=$src/config/dds/uavsim_discovery_server.xml
 SKIP=77
 net=10.231                     # 10.231.0.0/22 exists only inside our namespaces
 ds_port=11811
-agents=3
 
 log() { echo "netns_test: $*"; }
 
@@ -205,17 +206,29 @@ world_addr=$net.0.2
 all_addrs="$net.0.2,$net.1.2,$net.2.2,$net.3.2"
 
 # --- the reference ------------------------------------------------------
-expected=$("$uavsim" run --in-process "$scenario" --seed 1 | sed -n 's/^state hash \([0-9a-f]*\)$/\1/p')
-golden=$(sed -n 's/^state_hash: *"\([0-9a-f]*\)".*/\1/p' "$checks")
-log "in-process state hash '$expected', golden (checks) '$golden'"
-if [ -z "$expected" ] || [ "$expected" != "$golden" ]; then
-  log "FAILED: the in-process run's state hash is not the golden one"
+mkdir -p "$out"
+reference=$("$uavsim" run --in-process "$scenario" --seed 1)
+expected=$(echo "$reference" | sed -n 's/^state hash \([0-9a-f]*\)$/\1/p')
+agents=$(echo "$reference" | sed -n 's/^scenario .*, \([0-9]*\) agents$/\1/p')
+if [ -z "$expected" ] || [ -z "$agents" ]; then
+  log "FAILED: no state hash or agent count from the in-process run of $scenario"
   exit 1
 fi
-mkdir -p "$out"
+if [ -f "$checks" ]; then
+  golden=$(sed -n 's/^state_hash: *"\([0-9a-f]*\)".*/\1/p' "$checks")
+  log "$agents agents; in-process state hash '$expected', golden (checks) '$golden'"
+  if [ "$expected" != "$golden" ]; then
+    log "FAILED: the in-process run's state hash is not the golden one"
+    exit 1
+  fi
+else
+  checks=$out/checks_$name.yaml
+  printf 'state_hash: "%s"\nno_collision: true\n' "$expected" >"$checks"
+  log "$agents agents; in-process state hash '$expected' (no golden checks file: checking the record against it)"
+fi
 
 # run NAME DOMAIN JOIN_TIMEOUT_S DISCOVERY_ARGS...: starts the monitor and
-# the world in h0 and one agent in each of h1..h3, waits (bounded) for the
+# the world in h0 and the agents round-robin in h1..h3, waits (bounded) for the
 # world, and leaves its exit code in $world_rc, its state hash in $hash.
 # After a world that did not run (control), the others are stopped at once.
 run() {
@@ -228,7 +241,7 @@ run() {
     --out "$dir/out" --log-level info >"$dir/monitor.log" 2>&1 &
   pids+=($!)
   local monitor_pid=$!
-  for i in 1 2 3; do
+  for i in $(seq "$agents"); do
     ip netns exec "${hosts[$((1 + (i - 1) % 3))]}" "$bin/uavsim-agent" --domain "$domain" "$@" \
       --log-level info >"$dir/agent$i.log" 2>&1 &
     pids+=($!)
