@@ -16,10 +16,15 @@ struct NodeOptions {
   int domain_id = 0;
   std::string profiles;           // XML profiles file ("" = resolve)
   std::string log_level = "info";
+  // DDS-Security (dds/security.hpp): the directory made by
+  // scripts/make-security.sh ("" = security off) and the identity in it
+  // ("" = the process's role: world, monitor or agent).
+  std::string secure_dir;
+  std::string identity;
 };
 
 // Adds the options of NodeOptions that every child of a run shares (all but
-// the domain id and the log level): --profiles, ...
+// the domain id, the log level and the identity): --profiles, --secure, ...
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options);
 
 // The command-line arguments that give a child process the shared settings

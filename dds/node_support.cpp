@@ -65,6 +65,10 @@ void AddNodeOptions(CLI::App& app, NodeOptions& options) {
       ->required()
       ->check(CLI::Range(0, kMaxDomainId));
   AddSharedNodeOptions(app, options);
+  app.add_option("--identity", options.identity,
+                 "DDS-Security identity: a sub-directory of the --secure directory (default: the process's "
+                 "role, world, monitor or agent)")
+      ->needs("--secure");
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error|critical|off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
 }

@@ -6,6 +6,7 @@
 #include "dds/guid.hpp"
 #include "dds/profiles.hpp"
 #include "dds/qos_log.hpp"
+#include "dds/security.hpp"
 
 namespace uavsim::dds {
 
@@ -23,8 +24,17 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
   CheckRc(factory->get_participant_qos_from_profile(kParticipantProfile, qos),
           std::string("get_participant_qos_from_profile(") + kParticipantProfile + ")");
   qos.name(name);
-  participant_ = CheckCreated(factory->create_participant(domain_id, qos),
-                              "create_participant(domain " + std::to_string(domain_id) + ")");
+  const SecurityFiles security = ApplySecurity(options, name, qos);
+  participant_ = CheckCreated(
+      factory->create_participant(domain_id, qos),
+      "create_participant(domain " + std::to_string(domain_id) +
+          (security.identity.empty() ? std::string()
+                                     : ", DDS-Security identity '" + security.identity + "' of " + options.secure_dir) +
+          ")");
+  if (!security.identity.empty()) {
+    log_.info("DDS-Security on: identity '{}' ({}), governance {}", security.identity,
+              security.identity_certificate, security.governance);
+  }
   try {
     publisher_ = CheckCreated(participant_->create_publisher(PUBLISHER_QOS_DEFAULT), "create_publisher");
     subscriber_ =

@@ -36,4 +36,5 @@ add_subdirectory(integration_record)
 
 if(UAVSIM_BUILD_DDS)
   add_subdirectory(integration)
+  add_subdirectory(security)
 endif()

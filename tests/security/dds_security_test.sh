@@ -1,0 +1,254 @@
+#!/usr/bin/env bash
+# DDS-Security integration tests (real processes, S2 seed 1):
+#
+#   hash   `uavsim run --secure DIR` gives the golden state hash of
+#          config/checks/s2_head_on.yaml; a bad --secure directory or an
+#          unknown --identity is a configuration error (exit 2).
+#   rogue  while a secured run flies, three rogue participants sit on its
+#          domain: one with a certificate of another CA, one self-signed, one
+#          without security. None of them matches any endpoint, sees a tick,
+#          an assignment or a state, and the run's hash is unchanged. Control:
+#          the same rogue without security on an unsecured run is matched and
+#          gets ticks or an assignment (so the check can fail).
+#   wire   secured and unsecured runs over UDP only (no shared memory, no
+#          data-sharing), captured with tcpdump: the unsecured capture shows
+#          the scenario name, a scenario key, a topic and a type name; the
+#          secured one shows none of them (and has the golden hash too).
+#          Skipped (exit 77) without root or tcpdump.
+#
+# Usage: dds_security_test.sh MODE BIN_DIR UAVSIM ROGUE SOURCE_DIR WORK_DIR DOMAIN DOMAIN2
+# Every wait is bounded; processes are stopped by PID; the work directory is
+# removed at the start of the test (keep it afterwards to look at the logs).
+set -u
+mode=$1 bin=$2 uavsim=$3 rogue=$4 src=$5 work=$6 domain=$7 domain2=$8
+scenario="$src/config/scenarios/s2_head_on.yaml"
+golden=$(sed -n 's/^state_hash: *"\{0,1\}\([0-9a-f]*\)"\{0,1\}.*/\1/p' "$src/config/checks/s2_head_on.yaml")
+run_timeout_s=90
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+[ -n "$golden" ] || fail "no state_hash in config/checks/s2_head_on.yaml"
+
+rm -rf "$work"
+mkdir -p "$work"
+pids=()
+cleanup() {
+  for p in "${pids[@]:-}"; do
+    [ -n "$p" ] && kill -TERM "$p" 2>/dev/null
+  done
+  sleep 0.5
+  for p in "${pids[@]:-}"; do
+    [ -n "$p" ] && kill -KILL "$p" 2>/dev/null
+  done
+}
+trap cleanup EXIT
+
+make_security() {  # OUTDIR
+  "$src/scripts/make-security.sh" "$1" >"$1.log" 2>&1 || { cat "$1.log" >&2; fail "make-security.sh $1"; }
+}
+
+# Waits for PID at most SECONDS (tenths polled); 0 if it exited, 1 if not.
+wait_pid() {
+  local pid=$1 limit=$(($2 * 10)) n=0
+  while kill -0 "$pid" 2>/dev/null; do
+    [ "$n" -ge "$limit" ] && return 1
+    sleep 0.1
+    n=$((n + 1))
+  done
+  return 0
+}
+
+# uavsim run SCENARIO ARGS... with a bounded wait; output in $work/$1.out.
+# Sets $hash to the state hash it printed; returns uavsim's exit code.
+run_uavsim() {
+  local name=$1
+  shift
+  "$uavsim" run "$scenario" --seed 1 --out "$work/out-$name" "$@" >"$work/$name.out" 2>"$work/$name.err" &
+  local pid=$!
+  pids+=("$pid")
+  if ! wait_pid "$pid" "$run_timeout_s"; then
+    echo "uavsim run $name still running after $run_timeout_s s: stopping it" >&2
+    kill -TERM "$pid" 2>/dev/null
+    wait_pid "$pid" 5 || kill -KILL "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    cat "$work/$name.err" >&2
+    return 1
+  fi
+  wait "$pid"
+  local rc=$?
+  hash=$(sed -n 's/^state hash: //p' "$work/$name.out")
+  return $rc
+}
+
+expect_hash() {  # name hash rc
+  if [ "$3" -ne 0 ]; then
+    cat "$work/$1.out" "$work/$1.err" >&2
+    fail "$1: uavsim run exited $3"
+  fi
+  [ "$2" = "$golden" ] || { cat "$work/$1.out" >&2; fail "$1: state hash '$2', golden $golden"; }
+  grep -q " 0 lost" "$work/$1.out" || { cat "$work/$1.out" >&2; fail "$1: an agent was lost"; }
+  echo "$1: state hash $2 = golden, 0 lost"
+}
+
+case "$mode" in
+hash)
+  make_security "$work/sec"
+  run_uavsim secure --secure "$work/sec" --domain "$domain"
+  expect_hash secure "$hash" $?
+  # Configuration errors: exit 2 before any participant, naming the problem.
+  mkdir -p "$work/empty"
+  "$bin/uavsim-world" "$scenario" --domain "$domain" --secure "$work/empty" >"$work/bad1.out" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || { cat "$work/bad1.out" >&2; fail "world with an empty --secure dir exited $rc, not 2"; }
+  grep -q "no identity 'world'" "$work/bad1.out" || { cat "$work/bad1.out" >&2; fail "no clear message"; }
+  "$bin/uavsim-agent" --domain "$domain" --secure "$work/sec" --identity nobody >"$work/bad2.out" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || { cat "$work/bad2.out" >&2; fail "agent with --identity nobody exited $rc, not 2"; }
+  grep -q "no identity 'nobody'" "$work/bad2.out" || { cat "$work/bad2.out" >&2; fail "no clear message"; }
+  "$bin/uavsim-agent" --domain "$domain" --secure "$work/sec" --identity ../sec/agent >"$work/bad3.out" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || { cat "$work/bad3.out" >&2; fail "agent with --identity ../sec/agent exited $rc, not 2"; }
+  "$bin/uavsim-agent" --domain "$domain" --identity agent >"$work/bad4.out" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || { cat "$work/bad4.out" >&2; fail "--identity without --secure exited $rc, not 2"; }
+  echo "bad --secure / --identity: exit 2 with a message naming the problem"
+  ;;
+
+rogue)
+  make_security "$work/sec"
+  make_security "$work/other"   # same identity names, another CA
+  # Self-signed: its own certificate is its CA (locally valid, trusted by no one).
+  cp -r "$work/other" "$work/selfsigned"
+  openssl ecparam -name prime256v1 -genkey -noout -out "$work/selfsigned/agent/key.pem" 2>/dev/null
+  openssl req -new -x509 -sha256 -days 30 -key "$work/selfsigned/agent/key.pem" -subj "/O=uavsim/CN=agent" \
+    -out "$work/selfsigned/agent/cert.pem" || fail "self-signed certificate"
+  cp "$work/selfsigned/agent/cert.pem" "$work/selfsigned/identity_ca.pem"
+  # Rogues over UDP only, so that they leave nothing in /dev/shm.
+  python3 "$src/tests/security/udp_only_profiles.py" "$src/config/dds/uavsim_profiles.xml" "$work/udp.xml" \
+    >/dev/null || fail "udp-only profiles"
+  start_rogue() {  # name domain args...
+    local name=$1 d=$2
+    shift 2
+    "$rogue" --domain "$d" --profiles "$work/udp.xml" --duration-s 120 "$@" >"$work/rogue-$name.out" \
+      2>"$work/rogue-$name.err" &
+    pids+=("$!")
+    eval "rogue_pid_$name=$!"
+  }
+  start_rogue other "$domain" --secure "$work/other" --identity agent
+  start_rogue selfsigned "$domain" --secure "$work/selfsigned" --identity agent
+  start_rogue plain "$domain"
+  sleep 1
+  run_uavsim secure --secure "$work/sec" --domain "$domain"
+  expect_hash secure "$hash" $?
+  for name in other selfsigned plain; do
+    eval "p=\$rogue_pid_$name"
+    kill -TERM "$p" 2>/dev/null
+    wait_pid "$p" 10 || fail "rogue $name did not stop"
+    wait "$p"
+    rc=$?
+    report=$(grep '^rogue:' "$work/rogue-$name.out")
+    [ "$rc" -eq 0 ] && [ -n "$report" ] || { cat "$work/rogue-$name.err" >&2; fail "rogue $name exited $rc"; }
+    echo "rogue $name: $report"
+    for key in ticks assigns_to_me assigns_seen states_seen join_writer state_writer tick_reader assign_reader \
+      state_reader; do
+      v=$(echo "$report" | sed -n "s/.* $key=\([0-9-]*\).*/\1/p")
+      [ "$v" = "0" ] || fail "rogue $name: $key=$v (expected 0: it reached the secured run)"
+    done
+    v=$(echo "$report" | sed -n 's/.* states_written=\([0-9]*\).*/\1/p')
+    [ "${v:-0}" -gt 0 ] || fail "rogue $name wrote no states (the test would prove nothing)"
+  done
+  # Control: without security the same rogue is matched and answered.
+  start_rogue control "$domain2" --exit-on-assign
+  sleep 1
+  run_uavsim plain --domain "$domain2"
+  eval "p=\$rogue_pid_control"
+  kill -TERM "$p" 2>/dev/null
+  wait_pid "$p" 10 || fail "control rogue did not stop"
+  report=$(grep '^rogue:' "$work/rogue-control.out")
+  echo "control rogue (unsecured run): $report"
+  ticks=$(echo "$report" | sed -n 's/.* ticks=\([0-9]*\).*/\1/p')
+  mine=$(echo "$report" | sed -n 's/.* assigns_to_me=\([0-9]*\).*/\1/p')
+  sw=$(echo "$report" | sed -n 's/.* state_writer=\([0-9]*\).*/\1/p')
+  [ $((${ticks:-0} + ${mine:-0})) -gt 0 ] || fail "control: the rogue got neither ticks nor an assignment"
+  [ "${sw:-0}" -gt 0 ] || fail "control: the rogue's state writer matched no reader"
+  echo "control: an unsecured rogue is matched (state writer $sw readers) and answered (ticks $ticks, assigned $mine)"
+  ;;
+
+wire)
+  if [ "$(id -u)" -ne 0 ] || ! command -v tcpdump >/dev/null; then
+    echo "SKIP: capturing needs root and tcpdump (scripts/install-deps.sh installs it)"
+    exit 77
+  fi
+  make_security "$work/sec"
+  python3 "$src/tests/security/udp_only_profiles.py" "$src/config/dds/uavsim_profiles.xml" "$work/udp.xml" \
+    >/dev/null || fail "udp-only profiles"
+  capture() {  # name domain args...: one run captured into $work/<name>.pcap; sets $hash, returns its rc
+    local name=$1 d=$2
+    shift 2
+    local p0=$((7400 + 250 * d))
+    timeout 150 tcpdump -i any -U -n -w "$work/$name.pcap" "udp portrange $p0-$((p0 + 249))" \
+      2>"$work/tcpdump-$name.err" &
+    local tp=$!
+    pids+=("$tp")
+    local n=0
+    until grep -q "listening on" "$work/tcpdump-$name.err" 2>/dev/null; do
+      [ "$n" -ge 100 ] && { cat "$work/tcpdump-$name.err" >&2; fail "tcpdump did not start"; }
+      sleep 0.1
+      n=$((n + 1))
+    done
+    local rc
+    run_uavsim "$name" --profiles "$work/udp.xml" --domain "$d" "$@"
+    rc=$?
+    kill -INT "$tp" 2>/dev/null
+    wait_pid "$tp" 10 || kill -KILL "$tp" 2>/dev/null
+    wait "$tp" 2>/dev/null
+    return $rc
+  }
+  capture secure "$domain" --secure "$work/sec"
+  expect_hash secure "$hash" $?
+  capture plain "$domain2"
+  expect_hash plain "$hash" $?
+  python3 - "$work/secure.pcap" "$work/plain.pcap" <<'EOF' || exit 1
+import struct, sys
+
+NEEDLES = [b"s2_head_on", b"waypoints_enu_m", b"uavsim/state", b"uavsim::wire::State"]
+
+def payloads(path):
+    """UDP payload bytes of every packet of a pcap file (any link type: the
+    needles are searched in the whole captured frame, headers are harmless)."""
+    data = open(path, "rb").read()
+    magic = struct.unpack("<I", data[:4])[0]
+    endian = "<" if magic in (0xA1B2C3D4, 0xA1B23C4D) else ">"
+    off, frames = 24, []
+    while off + 16 <= len(data):
+        _, _, incl, _ = struct.unpack(endian + "IIII", data[off:off + 16])
+        frames.append(data[off + 16:off + 16 + incl])
+        off += 16 + incl
+    return frames
+
+secure, plain = payloads(sys.argv[1]), payloads(sys.argv[2])
+def count(frames, needle):
+    return sum(f.count(needle) for f in frames)
+print("captured: secured run %d packets %d bytes, unsecured run %d packets %d bytes"
+      % (len(secure), sum(map(len, secure)), len(plain), sum(map(len, plain))))
+ok = True
+if len(secure) < 300:
+    print("FAIL: the secured capture has only %d packets (a 140-step run sends far more)" % len(secure))
+    ok = False
+for n in NEEDLES:
+    s, p = count(secure, n), count(plain, n)
+    print("  %-22s unsecured %5d   secured %5d" % (n.decode(), p, s))
+    if p == 0:
+        print("FAIL: '%s' not in the unsecured capture: the check could not fail" % n.decode())
+        ok = False
+    if s != 0:
+        print("FAIL: '%s' in plaintext on the wire of the secured run" % n.decode())
+        ok = False
+sys.exit(0 if ok else 1)
+EOF
+  ;;
+*)
+  echo "usage: $0 hash|rogue|wire BIN_DIR UAVSIM ROGUE SOURCE_DIR WORK_DIR DOMAIN DOMAIN2" >&2
+  exit 2
+  ;;
+esac
+echo "PASS: $mode"
