@@ -171,6 +171,8 @@ rogue)
   [ $((${ticks:-0} + ${mine:-0})) -gt 0 ] || fail "control: the rogue got neither ticks nor an assignment"
   [ "${sw:-0}" -gt 0 ] || fail "control: the rogue's state writer matched no reader"
   echo "control: an unsecured rogue is matched (state writer $sw readers) and answered (ticks $ticks, assigned $mine)"
+  # Not asserted (racy): whether its states got into the unsecured run.
+  echo "control: unsecured run with the rogue: state hash $hash (golden $golden)"
   ;;
 
 wire)

@@ -6,11 +6,14 @@
 // achieved:
 //   rogue: ticks=T assigns_to_me=A assigns_seen=S states_seen=R states_written=W
 //          matched join_writer=.. state_writer=.. tick_reader=.. assign_reader=.. state_reader=..
+// (matched: the most remote endpoints each of its endpoints matched at any time)
 // Without DDS-Security on the domain every count grows; against a secured
-// domain with a certificate of another CA (or none) all stay 0.
+// domain with a certificate of another CA (or none) all stay 0. Its own
+// endpoints (its state writer matches its own state reader) are not counted.
 // With --exit-on-assign it leaves as soon as the world assigns it a slot
 // (so that an unsecured control run does not wait for it).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -30,6 +33,9 @@ namespace {
 
 struct Counts {
   std::uint64_t ticks = 0, assigns_to_me = 0, assigns_seen = 0, states_seen = 0, states_written = 0;
+  // Most remote endpoints matched at any time: join writer, state writer,
+  // tick, assign and state readers.
+  std::array<int, 5> matched{};
 };
 
 int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
@@ -56,6 +62,8 @@ int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
   log->info("announced as {}", instance_id);
 
   Counts c;
+  const std::string own = participant.prefix();
+  const auto others = [&own](const dds::MatchSet& m) { return m.count() - (m.Has(own) ? 1 : 0); };
   std::uint64_t run_id = 1, step = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
   bool assigned = false;
@@ -73,7 +81,10 @@ int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
         log->warn("assigned slot {} of run {:016x}", a.slot(), a.run_id());
       }
     });
-    states.TakeAll([&](const wire::State&, const eprosima::fastdds::dds::SampleInfo&) { ++c.states_seen; });
+    // Its own state writer matches its own reader: count the others only.
+    states.TakeAll([&](const wire::State&, const eprosima::fastdds::dds::SampleInfo& info) {
+      if (dds::PrefixOf(info.publication_handle) != own) ++c.states_seen;
+    });
     for (std::uint32_t id = 0; id < 4; ++id) {
       wire::State s;
       s.agent_id(id);
@@ -87,15 +98,19 @@ int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
       state_writer.Write(s);
       ++c.states_written;
     }
-    wakeup.WaitFor(std::chrono::milliseconds(20));
+    const std::array<int, 5> now{others(join_writer.matched()), others(state_writer.matched()),
+                                 others(ticks.matched()), others(assigns.matched()), others(states.matched())};
+    for (std::size_t i = 0; i < now.size(); ++i) c.matched[i] = std::max(c.matched[i], now[i]);
+    // Every 20 ms, whatever wakes us up (its own states do).
+    const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
+    while (!stop.requested() && std::chrono::steady_clock::now() < next) wakeup.WaitUntil(next);
   }
   std::printf("rogue: ticks=%llu assigns_to_me=%llu assigns_seen=%llu states_seen=%llu states_written=%llu "
               "matched join_writer=%d state_writer=%d tick_reader=%d assign_reader=%d state_reader=%d\n",
               static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.assigns_to_me),
               static_cast<unsigned long long>(c.assigns_seen), static_cast<unsigned long long>(c.states_seen),
-              static_cast<unsigned long long>(c.states_written), join_writer.matched().count(),
-              state_writer.matched().count(), ticks.matched().count(), assigns.matched().count(),
-              states.matched().count());
+              static_cast<unsigned long long>(c.states_written), c.matched[0], c.matched[1], c.matched[2],
+              c.matched[3], c.matched[4]);
   std::fflush(stdout);
   return 0;
 }
