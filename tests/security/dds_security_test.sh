@@ -13,7 +13,9 @@
 #   wire   secured and unsecured runs over UDP only (no shared memory, no
 #          data-sharing), captured with tcpdump: the unsecured capture shows
 #          the scenario name, a scenario key, a topic and a type name; the
-#          secured one shows none of them (and has the golden hash too).
+#          secured one shows none of them (and has the golden hash too), but
+#          for the topic names in the signed permissions documents of the
+#          authentication handshake, which the specification leaves plaintext.
 #          Skipped (exit 77) without root or tcpdump.
 #
 # Usage: dds_security_test.sh MODE BIN_DIR UAVSIM ROGUE SOURCE_DIR WORK_DIR DOMAIN DOMAIN2
@@ -212,6 +214,11 @@ wire)
   python3 - "$work/secure.pcap" "$work/plain.pcap" <<'EOF' || exit 1
 import struct, sys
 
+# Field values of samples (the scenario name in assign and outcome, a key of
+# the assigned scenario text) and discovery metadata (a topic and a type
+# name, sent by SEDP). The permissions documents that PKI-DH exchanges in
+# its handshake are signed, not encrypted (DDS-Security spec) and list the
+# topic names as <topic>uavsim/state</topic>: those are not counted.
 NEEDLES = [b"s2_head_on", b"waypoints_enu_m", b"uavsim/state", b"uavsim::wire::State"]
 
 def payloads(path):
@@ -229,7 +236,8 @@ def payloads(path):
 
 secure, plain = payloads(sys.argv[1]), payloads(sys.argv[2])
 def count(frames, needle):
-    return sum(f.count(needle) for f in frames)
+    in_permissions = b"<topic>" + needle + b"</topic>"
+    return sum(f.count(needle) - f.count(in_permissions) for f in frames)
 print("captured: secured run %d packets %d bytes, unsecured run %d packets %d bytes"
       % (len(secure), sum(map(len, secure)), len(plain), sum(map(len, plain))))
 ok = True
