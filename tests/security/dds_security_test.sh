@@ -3,10 +3,14 @@
 #
 #   hash   `uavsim run --secure DIR` gives the golden state hash of
 #          config/checks/s2_head_on.yaml; a bad --secure directory or an
-#          unknown --identity is a configuration error (exit 2).
-#   rogue  while a secured run flies, three rogue participants sit on its
+#          unknown --identity is a configuration error (exit 2); the
+#          permissions refuse an agent a tick writer and a monitor a state
+#          writer.
+#   rogue  while a secured run flies, four rogue participants sit on its
 #          domain: one with a certificate of another CA, one self-signed, one
-#          without security. None of them matches any endpoint, sees a tick,
+#          without security, and one with a real agent certificate but forged
+#          permissions (granting ticks, signed by another permissions CA) that
+#          writes shutdown ticks. None of them matches any endpoint, sees a tick,
 #          an assignment or a state, and the run's hash is unchanged. Control:
 #          the same rogue without security on an unsecured run is matched and
 #          gets ticks or an assignment (so the check can fail).
@@ -44,8 +48,8 @@ cleanup() {
 }
 trap cleanup EXIT
 
-make_security() {  # OUTDIR
-  "$src/scripts/make-security.sh" "$1" >"$1.log" 2>&1 || { cat "$1.log" >&2; fail "make-security.sh $1"; }
+make_security() {  # OUTDIR [N_AGENTS]
+  "$src/scripts/make-security.sh" "$@" >"$1.log" 2>&1 || { cat "$1.log" >&2; fail "make-security.sh $1"; }
 }
 
 # Waits for PID at most SECONDS (tenths polled); 0 if it exited, 1 if not.
@@ -113,10 +117,21 @@ hash)
   rc=$?
   [ "$rc" -eq 2 ] || { cat "$work/bad4.out" >&2; fail "--identity without --secure exited $rc, not 2"; }
   echo "bad --secure / --identity: exit 2 with a message naming the problem"
+  # Access-Permissions: an agent may not write ticks, a monitor not states.
+  "$rogue" --domain "$domain" --secure "$work/sec" --identity agent --tick-writer --duration-s 1 \
+    >"$work/deny-agent.out" 2>&1
+  rc=$?
+  [ "$rc" -eq 3 ] && grep -q "rogue: denied: create_datawriter(uavsim/tick)" "$work/deny-agent.out" ||
+    { cat "$work/deny-agent.out" >&2; fail "identity agent could create a tick writer (exit $rc)"; }
+  "$rogue" --domain "$domain" --secure "$work/sec" --identity monitor --duration-s 1 >"$work/deny-monitor.out" 2>&1
+  rc=$?
+  [ "$rc" -eq 3 ] && grep -q "rogue: denied: create_datawriter(uavsim/state)" "$work/deny-monitor.out" ||
+    { cat "$work/deny-monitor.out" >&2; fail "identity monitor could create a state writer (exit $rc)"; }
+  echo "permissions: identity agent may not write uavsim/tick, identity monitor may not write uavsim/state"
   ;;
 
 rogue)
-  make_security "$work/sec"
+  make_security "$work/sec" 1
   make_security "$work/other"   # same identity names, another CA
   # Self-signed: its own certificate is its CA (locally valid, trusted by no one).
   cp -r "$work/other" "$work/selfsigned"
@@ -124,6 +139,19 @@ rogue)
   openssl req -new -x509 -sha256 -days 30 -key "$work/selfsigned/agent/key.pem" -subj "/O=uavsim/CN=agent" \
     -out "$work/selfsigned/agent/cert.pem" || fail "self-signed certificate"
   cp "$work/selfsigned/agent/cert.pem" "$work/selfsigned/identity_ca.pem"
+  # Forged permissions: the real `agent` certificate and key (a stolen agent
+  # key), with permissions that also grant tick and assign, signed by another
+  # permissions CA (it writes shutdown ticks).
+  fid=${FORGED_ID:-agent-0}
+  mkdir -p "$work/forged/$fid"
+  cp "$work/sec/identity_ca.pem" "$work/forged/"
+  cp "$work/sec/$fid/cert.pem" "$work/sec/$fid/key.pem" "$work/forged/$fid/"
+  cp "$work/other/permissions_ca.pem" "$work/other/governance.p7s" "$work/forged/"
+  sed 's|<publish><topics>|<publish><topics><topic>uavsim/tick</topic><topic>uavsim/assign</topic>|' \
+    "$work/sec/$fid/permissions.xml" >"$work/forged/$fid/permissions.xml"
+  grep -q "uavsim/tick</topic><topic>uavsim/assign" "$work/forged/$fid/permissions.xml" || fail "forged permissions"
+  openssl smime -sign -text -in "$work/forged/$fid/permissions.xml" -out "$work/forged/$fid/permissions.p7s" \
+    -signer "$work/other/permissions_ca.pem" -inkey "$work/other/private/permissions_ca.key" || fail "forged signature"
   # Rogues over UDP only, so that they leave nothing in /dev/shm.
   python3 "$src/tests/security/udp_only_profiles.py" "$src/config/dds/uavsim_profiles.xml" "$work/udp.xml" \
     >/dev/null || fail "udp-only profiles"
@@ -138,10 +166,11 @@ rogue)
   start_rogue other "$domain" --secure "$work/other" --identity agent
   start_rogue selfsigned "$domain" --secure "$work/selfsigned" --identity agent
   start_rogue plain "$domain"
+  start_rogue forged "$domain" --secure "$work/forged" --identity "$fid" --tick-writer
   sleep 1
   run_uavsim secure --secure "$work/sec" --domain "$domain"
   expect_hash secure "$hash" $?
-  for name in other selfsigned plain; do
+  for name in other selfsigned plain forged; do
     eval "p=\$rogue_pid_$name"
     kill -TERM "$p" 2>/dev/null
     wait_pid "$p" 10 || fail "rogue $name did not stop"

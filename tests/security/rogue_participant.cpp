@@ -11,12 +11,15 @@
 // domain with a certificate of another CA (or none) all stay 0. Its own
 // endpoints (its state writer matches its own state reader) are not counted.
 // With --exit-on-assign it leaves as soon as the world assigns it a slot
-// (so that an unsecured control run does not wait for it).
+// (so that an unsecured control run does not wait for it). With --tick-writer
+// it also writes shutdown ticks every 20 ms. If the local permissions refuse
+// one of its writers it prints "rogue: denied: ..." and exits 3.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <memory>
 
 #include <unistd.h>
 
@@ -38,7 +41,9 @@ struct Counts {
   std::array<int, 5> matched{};
 };
 
-int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
+constexpr int kExitDenied = 3;
+
+int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign, bool tick_writer_wanted) {
   auto log = dds::MakeLogger("rogue", node.log_level);
   dds::Wakeup wakeup;
   dds::StopSignal stop(wakeup);
@@ -47,7 +52,19 @@ int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
   dds::TickReader ticks(participant, dds::kTickTopic, &wakeup);
   dds::AssignReader assigns(participant, dds::kAssignTopic, &wakeup);
   dds::StateReader states(participant, dds::kStateTopic, &wakeup);
-  dds::StateWriter state_writer(participant, dds::kStateTopic, &wakeup);
+  // Access-Permissions refuses to create a writer the identity may not have:
+  // say which and leave.
+  std::unique_ptr<dds::StateWriter> state_writer_owner;
+  std::unique_ptr<dds::TickWriter> tick_writer;
+  try {
+    state_writer_owner = std::make_unique<dds::StateWriter>(participant, dds::kStateTopic, &wakeup);
+    if (tick_writer_wanted) tick_writer = std::make_unique<dds::TickWriter>(participant, dds::kTickTopic, &wakeup);
+  } catch (const dds::DdsError& e) {
+    std::printf("rogue: denied: %s\n", e.what());
+    std::fflush(stdout);
+    return kExitDenied;
+  }
+  dds::StateWriter& state_writer = *state_writer_owner;
   dds::JoinWriter join_writer(participant, dds::kJoinTopic, &wakeup);
 
   const std::string instance_id = dds::MakeInstanceId();
@@ -68,7 +85,8 @@ int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
   bool assigned = false;
   while (!stop.requested() && std::chrono::steady_clock::now() < deadline && !(assigned && exit_on_assign)) {
-    ticks.TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo&) {
+    ticks.TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) {
+      if (dds::PrefixOf(info.publication_handle) == own) return;  // its own shutdown ticks
       ++c.ticks;
       if (t.run_id() != 0) run_id = t.run_id();
       step = std::max<std::uint64_t>(step, t.step());
@@ -98,6 +116,12 @@ int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign) {
       state_writer.Write(s);
       ++c.states_written;
     }
+    if (tick_writer) {
+      // The worst a tick writer can do: tell every process to exit.
+      wire::Tick t;
+      t.command(wire::TICK_SHUTDOWN);
+      tick_writer->Write(t);
+    }
     const std::array<int, 5> now{others(join_writer.matched()), others(state_writer.matched()),
                                  others(ticks.matched()), others(assigns.matched()), others(states.matched())};
     for (std::size_t i = 0; i < now.size(); ++i) c.matched[i] = std::max(c.matched[i], now[i]);
@@ -122,11 +146,13 @@ int main(int argc, char** argv) {
   uavsim::dds::NodeOptions node;
   double duration_s = 60.0;
   bool exit_on_assign = false;
+  bool tick_writer = false;
   CLI::App app{"uavsim-rogue: tries to join and inject states (security tests)"};
   app.failure_message(CLI::FailureMessage::help);
   uavsim::dds::AddNodeOptions(app, node);
   app.add_option("--duration-s", duration_s, "leave after this long")->check(CLI::PositiveNumber);
   app.add_flag("--exit-on-assign", exit_on_assign, "leave once the world assigns this process a slot");
+  app.add_flag("--tick-writer", tick_writer, "also write shutdown ticks (exit 3 if the permissions deny it)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -134,7 +160,7 @@ int main(int argc, char** argv) {
     return e.get_exit_code() == 0 ? 0 : 2;
   }
   try {
-    return uavsim::Run(node, duration_s, exit_on_assign);
+    return uavsim::Run(node, duration_s, exit_on_assign, tick_writer);
   } catch (const uavsim::dds::ProfileError& e) {
     std::fprintf(stderr, "uavsim-rogue: %s\n", e.what());
     return 2;
