@@ -13,8 +13,8 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools libssl-dev openssl
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # integration tests: processes, namespaces
-  iproute2 procps python3
+  # integration tests: processes, namespaces; tcpdump captures the wire (DDS-Security test)
+  iproute2 procps python3 tcpdump
   # uavsim report (PNG plots of a run record)
   python3-matplotlib python3-numpy
 )
