@@ -17,3 +17,8 @@ if(TARGET uavsim)
     math(EXPR security_test_domain "${security_test_domain} + 2")
   endforeach()
 endif()
+
+# dds/security and the --secure / --identity options, without a network.
+add_executable(security_options_test security_options_test.cpp)
+target_link_libraries(security_options_test PRIVATE uavsim_dds GTest::gtest_main uavsim_warnings)
+gtest_discover_tests(security_options_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS security)
