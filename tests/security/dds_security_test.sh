@@ -194,7 +194,7 @@ rogue)
   stop_rogues other selfsigned plain
   # 2. A real certificate with forged permissions: never matched (strict).
   # Its presence can keep a legitimate agent from joining or delivering
-  # state 0 (seen in about half of the runs, Fast DDS 2.9): the run's
+  # state 0 (seen in 5 of 16 runs here, Fast DDS 2.9): the run's
   # completion is reported, not asserted; if it completes, its hash must be
   # the golden one.
   start_rogue forged "$domain" --secure "$work/forged" --identity "$fid" --tick-writer
