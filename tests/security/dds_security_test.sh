@@ -189,8 +189,18 @@ rogue)
   start_rogue selfsigned "$domain" --secure "$work/selfsigned" --identity agent
   start_rogue plain "$domain"
   sleep 1
-  run_uavsim secure --secure "$work/sec" --domain "$domain"
-  expect_hash secure "$hash" $?
+  # A run that does not complete (a join or state 0 that never arrives: seen
+  # about once in 15 runs on a loaded machine, with the rogues' failing
+  # handshakes going on) is an availability failure, not an injection: it is
+  # reported and retried once. The rogues' reports below are strict.
+  attempt=1
+  until run_uavsim "secure-$attempt" --secure "$work/sec" --domain "$domain" --join-timeout-s 15 -v; do
+    echo "NOTE: secured run attempt $attempt with rogues present did not complete:"
+    grep -E "join timeout|sent no state 0" "$work/secure-$attempt.err" | sed 's/^/NOTE:   /'
+    [ "$attempt" -ge 2 ] && fail "the secured run did not complete in $attempt attempts"
+    attempt=$((attempt + 1))
+  done
+  expect_hash "secure-$attempt" "$hash" 0
   stop_rogues other selfsigned plain
   # 2. A real certificate with forged permissions: never matched (strict).
   # Its presence can keep a legitimate agent from joining or delivering
@@ -199,7 +209,7 @@ rogue)
   # the golden one.
   start_rogue forged "$domain" --secure "$work/forged" --identity "$fid" --tick-writer
   sleep 1
-  run_uavsim forged --secure "$work/sec" --domain "$domain"
+  run_uavsim forged --secure "$work/sec" --domain "$domain" --join-timeout-s 15 -v
   rc=$?
   if [ "$rc" -eq 0 ]; then
     expect_hash forged "$hash" 0
