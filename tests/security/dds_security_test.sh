@@ -2,7 +2,9 @@
 # DDS-Security integration tests (real processes, S2 seed 1):
 #
 #   hash   `uavsim run --secure DIR` gives the golden state hash of
-#          config/checks/s2_head_on.yaml; a bad --secure directory or an
+#          config/checks/s2_head_on.yaml, and so do world, monitor and two
+#          agents started by hand with identities agent-0 and agent-1; a bad
+#          --secure directory or an
 #          unknown --identity is a configuration error (exit 2); the
 #          permissions refuse an agent a tick writer and a monitor a state
 #          writer.
@@ -98,9 +100,37 @@ expect_hash() {  # name hash rc
 
 case "$mode" in
 hash)
-  make_security "$work/sec"
+  make_security "$work/sec" 2
   run_uavsim secure --secure "$work/sec" --domain "$domain"
   expect_hash secure "$hash" $?
+  # By hand, each agent with a key of its own (agent-0, agent-1), over UDP
+  # only (nothing left in /dev/shm).
+  python3 "$src/tests/security/udp_only_profiles.py" "$src/config/dds/uavsim_profiles.xml" "$work/udp.xml" \
+    >/dev/null || fail "udp-only profiles"
+  common=(--domain "$domain2" --profiles "$work/udp.xml" --secure "$work/sec")
+  "$bin/uavsim-monitor" "${common[@]}" --out "$work/out-hand" >"$work/hand-monitor.log" 2>&1 &
+  mon=$!
+  pids+=("$mon")
+  "$bin/uavsim-agent" "${common[@]}" --identity agent-0 >"$work/hand-agent-0.log" 2>&1 &
+  a0=$!
+  pids+=("$a0")
+  "$bin/uavsim-agent" "${common[@]}" --identity agent-1 >"$work/hand-agent-1.log" 2>&1 &
+  a1=$!
+  pids+=("$a1")
+  "$bin/uavsim-world" "${common[@]}" "$scenario" --monitors 1 --join-timeout-s 30 >"$work/hand-world.out" \
+    2>"$work/hand-world.err" &
+  w=$!
+  pids+=("$w")
+  wait_pid "$w" "$run_timeout_s" || fail "uavsim-world by hand still running after $run_timeout_s s"
+  wait "$w"
+  rc=$?
+  for p in $mon $a0 $a1; do wait_pid "$p" 10 || fail "process $p still running after the world's shutdown"; done
+  h=$(sed -n 's/.*state_hash=\([0-9a-f]*\).*/\1/p' "$work/hand-world.out")
+  [ "$rc" -eq 0 ] && [ "$h" = "$golden" ] ||
+    { cat "$work/hand-world.err" >&2; fail "by hand: world exit $rc, state hash '$h' (golden $golden)"; }
+  grep -q "identity 'agent-0'" "$work/hand-agent-0.log" && grep -q "identity 'agent-1'" "$work/hand-agent-1.log" ||
+    fail "by hand: the agents did not use their own identities"
+  echo "by hand, identities world, monitor, agent-0, agent-1: state hash $h = golden"
   # Configuration errors: exit 2 before any participant, naming the problem.
   mkdir -p "$work/empty"
   "$bin/uavsim-world" "$scenario" --domain "$domain" --secure "$work/empty" >"$work/bad1.out" 2>&1
