@@ -13,6 +13,7 @@ add_library(uavsim_dds STATIC
   qos_log.cpp
   participant.cpp
   discovery.cpp
+  security.cpp
   conversions.cpp
   validation.cpp
   node_support.cpp

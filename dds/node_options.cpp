@@ -1,5 +1,7 @@
 #include "dds/node_options.hpp"
 
+#include <filesystem>
+
 #include "dds/address_list.hpp"
 
 namespace uavsim::dds {
@@ -38,6 +40,10 @@ void AddSharedNodeOptions(CLI::App& app, NodeOptions& options) {
       ->envname("UAVSIM_PEERS")
       ->check(AddressListValidator(0))
       ->excludes(server);
+  app.add_option("--secure", options.secure_dir,
+                 "DDS-Security on: the directory made by scripts/make-security.sh (CAs, governance, "
+                 "one sub-directory per identity)")
+      ->check(CLI::ExistingDirectory);
 }
 
 std::vector<std::string> ForwardedNodeArgs(const NodeOptions& options) {
@@ -53,6 +59,11 @@ std::vector<std::string> ForwardedNodeArgs(const NodeOptions& options) {
   if (!options.peers.empty()) {
     args.push_back("--peers");
     args.push_back(options.peers);
+  }
+  if (!options.secure_dir.empty()) {
+    // Absolute: a child may resolve it from another directory.
+    args.push_back("--secure");
+    args.push_back(std::filesystem::absolute(options.secure_dir).string());
   }
   return args;
 }

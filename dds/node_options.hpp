@@ -20,12 +20,18 @@ struct NodeOptions {
   // empty = the default profile (multicast discovery, shared memory + UDP).
   std::string discovery_server;   // HOST[:PORT][,...]: Discovery Server client, UDP only
   std::string peers;              // HOST[:PORT][,...]: initial peers, UDP only
+  // DDS-Security (dds/security.hpp): the directory made by
+  // scripts/make-security.sh ("" = security off) and the identity in it
+  // ("" = the process's role: world, monitor or agent).
+  std::string secure_dir;
+  std::string identity;
 };
 
 // Adds the options of NodeOptions that every child of a run shares (all but
-// the domain id and the log level): --profiles, --discovery-server
-// (env UAVSIM_DISCOVERY_SERVER), --peers (env UAVSIM_PEERS). A bad address
-// is a parse error naming the entry (the processes exit 2).
+// the domain id, the log level and the identity): --profiles, --secure DIR,
+// --discovery-server (env UAVSIM_DISCOVERY_SERVER), --peers (env
+// UAVSIM_PEERS). A bad address is a parse error naming the entry (the
+// processes exit 2).
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options);
 
 // The command-line arguments that give a child process the shared settings

@@ -37,5 +37,6 @@ add_subdirectory(integration_record)
 
 if(UAVSIM_BUILD_DDS)
   add_subdirectory(integration)
+  add_subdirectory(security)
 endif()
 add_subdirectory(multihost)
