@@ -34,11 +34,17 @@ def main():
         sys.stderr.write("%s: no <profiles> element\n" % sys.argv[1])
         return 2
 
-    descriptors = ET.Element(q("transport_descriptors"))
+    # One <transport_descriptors> element only: reuse the file's if it has one.
+    # Fast DDS needs them before the participants that name them.
+    descriptors = profiles.find(q("transport_descriptors"))
+    if descriptors is None:
+        descriptors = ET.Element(q("transport_descriptors"))
+    else:
+        profiles.remove(descriptors)
+    profiles.insert(0, descriptors)
     d = sub(descriptors, "transport_descriptor")
     sub(d, "transport_id", TRANSPORT_ID)
     sub(d, "type", "UDPv4")
-    profiles.insert(0, descriptors)
 
     participants = profiles.findall(q("participant"))
     if not participants:
@@ -48,6 +54,8 @@ def main():
         rtps = p.find(q("rtps"))
         if rtps is None:
             rtps = sub(p, "rtps")
+        if rtps.find(q("userTransports")) is not None:
+            continue  # already UDP only (the multi-host profiles)
         user = sub(rtps, "userTransports")
         sub(user, "transport_id", TRANSPORT_ID)
         sub(rtps, "useBuiltinTransports", "false")
