@@ -12,6 +12,7 @@ add_library(uavsim_dds STATIC
   profiles.cpp
   qos_log.cpp
   participant.cpp
+  lossy_transport.cpp
   conversions.cpp
   validation.cpp
   node_support.cpp

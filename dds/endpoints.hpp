@@ -60,6 +60,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     DataWriterQos qos;
     CheckRc(participant.publisher()->get_datawriter_qos_from_profile(WriterProfile(topic), qos),
             "get_datawriter_qos_from_profile(" + WriterProfile(topic) + ")");
+    if (participant.lossy()) qos.data_sharing().off();
     writer_ = CheckCreated(participant.publisher()->create_datawriter(t, qos, this, StatusMask::all()),
                            "create_datawriter(" + TopicName(topic) + ")");
     participant.log().debug("writer {}: {}", TopicName(topic), DescribeWriterQos(writer_->get_qos()));
@@ -111,6 +112,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     DataReaderQos qos;
     CheckRc(participant.subscriber()->get_datareader_qos_from_profile(ReaderProfile(topic), qos),
             "get_datareader_qos_from_profile(" + ReaderProfile(topic) + ")");
+    if (participant.lossy()) qos.data_sharing().off();
     reader_ = CheckCreated(participant.subscriber()->create_datareader(t, qos, this, StatusMask::all()),
                            "create_datareader(" + TopicName(topic) + ")");
     participant.log().debug("reader {}: {}", TopicName(topic), DescribeReaderQos(reader_->get_qos()));

@@ -16,10 +16,14 @@ struct NodeOptions {
   int domain_id = 0;
   std::string profiles;           // XML profiles file ("" = resolve)
   std::string log_level = "info";
+  // Test only: percentage (0..100) of RTPS messages every participant of the
+  // run drops on send (Fast DDS's lossy UDPv4 test transport; shared memory
+  // and data-sharing off). 0 = the normal transports.
+  int loss_percent = 0;
 };
 
 // Adds the options of NodeOptions that every child of a run shares (all but
-// the domain id and the log level): --profiles, ...
+// the domain id and the log level): --profiles, --loss-percent, ...
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options);
 
 // The command-line arguments that give a child process the shared settings

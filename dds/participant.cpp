@@ -4,6 +4,7 @@
 
 #include "dds/dds_error.hpp"
 #include "dds/guid.hpp"
+#include "dds/lossy_transport.hpp"
 #include "dds/profiles.hpp"
 #include "dds/qos_log.hpp"
 
@@ -23,6 +24,12 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
   CheckRc(factory->get_participant_qos_from_profile(kParticipantProfile, qos),
           std::string("get_participant_qos_from_profile(") + kParticipantProfile + ")");
   qos.name(name);
+  if (options.loss_percent > 0) {
+    UseLossyTransport(qos, options.loss_percent);
+    lossy_ = true;
+    log_.info("lossy test transport: {} % of sent messages dropped, shared memory and data-sharing off",
+              options.loss_percent);
+  }
   participant_ = CheckCreated(factory->create_participant(domain_id, qos),
                               "create_participant(domain " + std::to_string(domain_id) + ")");
   try {

@@ -36,6 +36,9 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   spdlog::logger& log() { return log_; }
   int domain_id() const { return domain_id_; }
+  // True when built with NodeOptions::loss_percent > 0: endpoints must not
+  // use data-sharing, which would bypass the lossy transport.
+  bool lossy() const { return lossy_; }
   // Hex GUID prefix of this participant (see guid.hpp).
   std::string prefix() const;
 
@@ -46,6 +49,7 @@ class Participant {
  private:
   spdlog::logger& log_;
   int domain_id_;
+  bool lossy_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
