@@ -119,6 +119,12 @@ void AgentNode::HandleAssigns() {
                                                            a.seed());
     r.own = core::InitialStates(r.scenario, a.seed(), a.perturb()).at(r.slot);
     r.readers_expected = a.state_readers_expected();
+    r.slot_prefix.assign(a.slot_participants().begin(), a.slot_participants().end());
+    if (r.slot_prefix.size() != r.scenario.agents.size()) {
+      log().error("assignment names the participants of {} slots, the scenario has {} agents: ignored",
+                  r.slot_prefix.size(), r.scenario.agents.size());
+      return;
+    }
     r.assigned_at = r.last_tick_at = Clock::now();
     world_prefix_ = dds::PrefixOf(info.publication_handle);
     log().info("assigned slot {} ('{}') of run {:016x}, scenario '{}', seed {}", r.slot,
@@ -145,15 +151,20 @@ void AgentNode::MaybePublishInitial() {
 }
 
 void AgentNode::HandleTicks() {
-  tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo&) {
-    if (t.command() == wire::TICK_SHUTDOWN) {
+  tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) {
+    // Ticks come from the world that assigned us (any world before that).
+    const std::string source = dds::PrefixOf(info.publication_handle);
+    const bool from_world = world_prefix_.empty() || source == world_prefix_;
+    if (t.command() == wire::TICK_SHUTDOWN && from_world) {
       shutdown_ = true;
       return;
     }
     if (!run_) return;  // between runs: a late tick of a finished run
     const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
-    if (auto bad = dds::CheckTick(t, run_->run_id, n)) {
-      run_->rejects.Count(*bad);
+    std::optional<dds::Reject> bad = dds::CheckTick(t, run_->run_id, n);
+    if (!bad && !from_world) bad = dds::Reject::kForeignWriter;
+    if (bad) {
+      Reject(*bad, source, "tick");
       return;
     }
     run_->last_tick_at = Clock::now();
@@ -174,14 +185,19 @@ void AgentNode::HandleStates() {
   // Between runs the samples stay in the reader: a peer's state 0 may come
   // before our assignment does.
   if (!run_) return;
-  state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo&) {
-    if (s.agent_id() == run_->slot && s.run_id() == run_->run_id) return;  // ours, looped back
+  const std::string own_prefix = participant_->prefix();
+  state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo& info) {
+    const std::string source = dds::PrefixOf(info.publication_handle);
+    if (source == own_prefix) return;  // ours, looped back
     if (!run_->own.IsActive()) return;  // we left the run: nothing more to sense
     const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
     // A peer is at most one step ahead of us (lockstep).
     const dds::StepWindow window{run_->own_step, run_->own_step + 1};
-    if (auto bad = dds::CheckState(s, run_->run_id, n, window)) {
-      run_->rejects.Count(*bad);
+    std::optional<dds::Reject> bad = dds::CheckState(s, run_->run_id, n, window);
+    // Slot k's states come only from the participant assigned slot k.
+    if (!bad && source != run_->slot_prefix[s.agent_id()]) bad = dds::Reject::kForeignWriter;
+    if (bad) {
+      Reject(*bad, source, "state");
       return;
     }
     run_->states[s.step()][s.agent_id()] = dds::FromWire(s);
@@ -224,9 +240,16 @@ void AgentNode::MaybeStep() {
   r.states.erase(r.states.begin(), r.states.upper_bound(k));
 }
 
+void AgentNode::Reject(dds::Reject why, const std::string& source, const char* what) {
+  if (run_->rejects.Count(why, source)) {
+    log().warn("rejected a {} sample from {} ({}); further rejects from it are counted, not logged", what, source,
+               dds::ToString(why));
+  }
+}
+
 void AgentNode::EndRun(const char* why) {
-  log().info("run {:016x} over ({}): {} steps flown, rejected samples: {}", run_->run_id, why,
-             run_->steps_done, run_->rejects.Summary());
+  log().info("run {:016x} over ({}): {} steps flown, rejected samples: {} (from {} sources)", run_->run_id, why,
+             run_->steps_done, run_->rejects.Summary(), run_->rejects.sources());
   run_.reset();
   PublishJoin(true);
 }

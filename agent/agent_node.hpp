@@ -62,6 +62,7 @@ class AgentNode {
     // step -> agent id -> state of that step (others only).
     std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;
     dds::RejectCounter rejects;
+    std::vector<std::string> slot_prefix;  // participant flying each slot (from the assignment)
     std::uint64_t steps_done = 0;
   };
 
@@ -74,6 +75,8 @@ class AgentNode {
   // How many unread state samples make a step possible (kNeverWake if none).
   std::uint64_t StatesNeeded() const;
   void EndRun(const char* why);
+  // Counts a rejected sample of the current run; logs it the first time per source.
+  void Reject(dds::Reject why, const std::string& source, const char* what);
   // Returns an exit code if the world is gone, else nullopt.
   std::optional<int> CheckWorld();
   spdlog::logger& log() { return *log_; }

@@ -12,6 +12,8 @@ const char* ToString(Reject r) {
     case Reject::kStaleStep: return "stale-step";
     case Reject::kFutureStep: return "future-step";
     case Reject::kBadValue: return "bad-value";
+    case Reject::kForeignWriter: return "foreign-writer";
+    case Reject::kOversized: return "oversized";
   }
   return "?";
 }
@@ -56,6 +58,7 @@ std::optional<Reject> CheckTick(const wire::Tick& t, std::uint64_t run_id, std::
   if (t.run_id() != run_id) return Reject::kWrongRun;
   if (!std::isfinite(t.time_s())) return Reject::kNonFinite;
   if (t.command() != wire::TICK_STEP && t.command() != wire::TICK_END) return Reject::kBadValue;
+  if (t.active().size() > agent_count) return Reject::kOversized;
   for (std::size_t i = 0; i < t.active().size(); ++i) {
     if (t.active()[i] >= agent_count) return Reject::kUnknownAgent;
     if (i > 0 && t.active()[i] <= t.active()[i - 1]) return Reject::kBadValue;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "uavsim.h"
@@ -20,22 +21,36 @@ enum class Reject : std::uint8_t {
   kStaleStep = 3,   // step before the expected window
   kFutureStep = 4,  // step after the expected window
   kBadValue = 5,    // enum / status out of range, empty active set entry...
+  kForeignWriter = 6,  // sent by a participant other than the one assigned (slot's agent, the world)
+  kOversized = 7,   // a sequence longer than its bound (e.g. a tick's active set > agent count)
 };
-inline constexpr std::size_t kRejectKinds = 6;
+inline constexpr std::size_t kRejectKinds = 8;
 const char* ToString(Reject r);
 
 // Counts rejections per reason (single-threaded: the owner's main loop).
 class RejectCounter {
  public:
   void Count(Reject r) { ++counts_[static_cast<std::size_t>(r)]; }
+  // Counts a rejection of a sample sent by `source` (a participant prefix);
+  // true the first time `source` is seen, so the caller logs once per source.
+  bool Count(Reject r, const std::string& source) {
+    Count(r);
+    return sources_.insert(source).second;
+  }
+  // Distinct sources of the rejected samples counted with a source.
+  std::size_t sources() const { return sources_.size(); }
   std::uint64_t count(Reject r) const { return counts_[static_cast<std::size_t>(r)]; }
   std::uint64_t total() const;
   // "wrong-run 3, stale-step 1" or "none".
   std::string Summary() const;
-  void Reset() { counts_.fill(0); }
+  void Reset() {
+    counts_.fill(0);
+    sources_.clear();
+  }
 
  private:
   std::array<std::uint64_t, kRejectKinds> counts_{};
+  std::set<std::string> sources_;
 };
 
 // The steps a receiver accepts: min_step..max_step inclusive.

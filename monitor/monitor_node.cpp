@@ -6,6 +6,7 @@
 
 #include "core/run_tracker.hpp"
 #include "dds/conversions.hpp"
+#include "dds/guid.hpp"
 #include "dds/profiles.hpp"
 #include "loader/scenario_loader.hpp"
 
@@ -14,6 +15,7 @@ namespace uavsim::monitor {
 namespace {
 using eprosima::fastdds::dds::SampleInfo;
 constexpr std::uint32_t kMaxAgents = 256;  // max_instances of the state topic
+constexpr std::size_t kMaxHeldStates = 4096;  // states of not yet assigned runs
 }  // namespace
 
 MonitorNode::MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder)
@@ -73,7 +75,10 @@ int MonitorNode::Run() {
     HandleEvents();
     if (recorder_->Busy()) wakeup_.WaitFor(std::chrono::milliseconds(20));
   }
-  log().info("shutdown command: exiting");
+  for (const auto& h : held_) stray_rejects_.Count(dds::Reject::kWrongRun, h.source);
+  held_.clear();
+  log().info("shutdown command: exiting; rejected samples of no assigned run: {} (from {} sources)",
+             stray_rejects_.Summary(), stray_rejects_.sources());
   return kExitOk;
 }
 
@@ -87,7 +92,7 @@ MonitorNode::RunData& MonitorNode::Data(std::uint64_t run_id) {
 }
 
 void MonitorNode::HandleAssigns() {
-  assign_reader_->TakeAll([&](const wire::Assign& a, const SampleInfo&) {
+  assign_reader_->TakeAll([&](const wire::Assign& a, const SampleInfo& info) {
     RunData& r = Data(a.run_id());
     if (r.scenario) return;  // every agent's assignment carries the same scenario
     try {
@@ -96,6 +101,14 @@ void MonitorNode::HandleAssigns() {
       log().error("run {:016x}: assigned scenario rejected: {}", a.run_id(), e.what());
       return;
     }
+    if (a.slot_participants().size() != r.scenario->agents.size()) {
+      log().error("run {:016x}: assignment names the participants of {} slots, the scenario has {} agents",
+                  a.run_id(), a.slot_participants().size(), r.scenario->agents.size());
+      r.scenario.reset();
+      return;
+    }
+    r.slot_prefix.assign(a.slot_participants().begin(), a.slot_participants().end());
+    r.world_prefix = dds::PrefixOf(info.publication_handle);
     r.info.scenario = r.scenario->name;
     r.info.seed = a.seed();
     r.info.agents = a.agent_count();
@@ -106,19 +119,33 @@ void MonitorNode::HandleAssigns() {
     last_tick_at_ = Clock::now();
     log().info("run {:016x}: scenario '{}', seed {}, {} agents -> {}", a.run_id(), r.info.scenario, a.seed(),
                a.agent_count(), recorder_->Location(a.run_id()));
+    // States of this run that came before its assignment.
+    std::deque<HeldState> held;
+    held.swap(held_);
+    for (const auto& h : held) {
+      if (h.state.run_id() == a.run_id()) {
+        OnState(h.state, h.source);
+      } else {
+        held_.push_back(h);
+      }
+    }
   });
 }
 
 void MonitorNode::HandleTicks() {
-  tick_reader_->TakeAll([&](const wire::Tick& t, const SampleInfo&) {
+  tick_reader_->TakeAll([&](const wire::Tick& t, const SampleInfo& info) {
     if (t.command() == wire::TICK_SHUTDOWN) {
       shutdown_ = true;
       return;
     }
     RunData& r = Data(t.run_id());
     const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
-    if (auto bad = dds::CheckTick(t, t.run_id(), n)) {
-      r.rejects.Count(*bad);
+    const std::string source = dds::PrefixOf(info.publication_handle);
+    std::optional<dds::Reject> bad = dds::CheckTick(t, t.run_id(), n);
+    // A run's ticks come from the world that assigned it.
+    if (!bad && r.scenario && source != r.world_prefix) bad = dds::Reject::kForeignWriter;
+    if (bad) {
+      Reject(r, *bad, source, "tick");
       return;
     }
     last_tick_at_ = Clock::now();
@@ -129,23 +156,48 @@ void MonitorNode::HandleTicks() {
 }
 
 void MonitorNode::HandleStates() {
-  state_reader_->TakeAll([&](const wire::State& s, const SampleInfo&) {
-    RunData& r = Data(s.run_id());
-    const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
-    // Steps already recorded are stale; nothing runs further than the step limit.
-    const std::uint64_t max_step = r.scenario ? r.scenario->StepCount() : ~0ULL;
-    // The recorder gets every valid state, also those the separations no
-    // longer need (an agent's last state after it arrived).
-    if (!dds::CheckState(s, s.run_id(), n, {0, max_step})) {
-      recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s());
-    }
-    if (auto bad = dds::CheckState(s, s.run_id(), n, {r.recorded_steps, max_step})) {
-      r.rejects.Count(*bad);
-      return;
-    }
-    r.states[s.step()][s.agent_id()] = dds::FromWire(s);
-    RecordCompleteSteps(r);
+  state_reader_->TakeAll([&](const wire::State& s, const SampleInfo& info) {
+    OnState(s, dds::PrefixOf(info.publication_handle));
   });
+}
+
+void MonitorNode::OnState(const wire::State& s, const std::string& source) {
+  const auto it = runs_.find(s.run_id());
+  if (it == runs_.end() || !it->second.scenario) {
+    if (held_.size() >= kMaxHeldStates) {
+      stray_rejects_.Count(dds::Reject::kWrongRun, held_.front().source);
+      held_.pop_front();
+    }
+    held_.push_back({s, source});
+    return;
+  }
+  RunData& r = it->second;
+  const std::uint32_t n = static_cast<std::uint32_t>(r.scenario->agents.size());
+  // Steps already recorded are stale; nothing runs further than the step limit.
+  const std::uint64_t max_step = r.scenario->StepCount();
+  std::optional<dds::Reject> bad = dds::CheckState(s, s.run_id(), n, {0, max_step});
+  // Slot k's states come only from the participant assigned slot k.
+  if (!bad && source != r.slot_prefix[s.agent_id()]) bad = dds::Reject::kForeignWriter;
+  if (bad) {
+    Reject(r, *bad, source, "state");
+    return;
+  }
+  // The recorder gets every valid state, also those the separations no
+  // longer need (an agent's last state after it arrived; counted as stale).
+  recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s());
+  if (auto late = dds::CheckState(s, s.run_id(), n, {r.recorded_steps, max_step})) {
+    r.rejects.Count(*late);
+    return;
+  }
+  r.states[s.step()][s.agent_id()] = dds::FromWire(s);
+  RecordCompleteSteps(r);
+}
+
+void MonitorNode::Reject(RunData& r, dds::Reject why, const std::string& source, const char* what) {
+  if (r.rejects.Count(why, source)) {
+    log().warn("run {:016x}: rejected a {} sample from {} ({}); further rejects from it are counted, not logged",
+               r.info.run_id, what, source, dds::ToString(why));
+  }
 }
 
 // A step is complete when its tick says who was active and the states of all

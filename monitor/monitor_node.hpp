@@ -7,6 +7,7 @@
 #pragma once
 
 #include <chrono>
+#include <deque>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -50,6 +51,8 @@ class MonitorNode {
     std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;
     std::vector<core::Event> events;
     dds::RejectCounter rejects;
+    std::vector<std::string> slot_prefix;  // participant flying each slot (from the assignment)
+    std::string world_prefix;              // participant that assigned the run
     std::uint64_t recorded_steps = 0;
     bool ended = false;
   };
@@ -57,6 +60,11 @@ class MonitorNode {
   void HandleAssigns();
   void HandleTicks();
   void HandleStates();
+  // One state sample sent by participant `source`; held while its run has no
+  // assignment (it may come first), validated once it has one.
+  void OnState(const wire::State& s, const std::string& source);
+  // Counts a rejected sample of `r`; logs it the first time per source.
+  void Reject(RunData& r, dds::Reject why, const std::string& source, const char* what);
   void HandleEvents();
   void HandleOutcomes();
   void RecordCompleteSteps(RunData& r);
@@ -76,6 +84,14 @@ class MonitorNode {
   std::unique_ptr<dds::OutcomeReader> outcome_reader_;
   std::unique_ptr<dds::JoinWriter> join_writer_;
   std::map<std::uint64_t, RunData> runs_;
+  // States of runs without an assignment (yet), bounded; those never assigned
+  // are rejected as wrong-run when they overflow or at exit (stray_rejects_).
+  struct HeldState {
+    wire::State state;
+    std::string source;
+  };
+  std::deque<HeldState> held_;
+  dds::RejectCounter stray_rejects_;
   std::optional<std::uint64_t> current_run_;
   Clock::time_point last_tick_at_;
   bool world_seen_alive_ = false;

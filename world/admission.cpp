@@ -19,6 +19,14 @@ void Admission::Update(dds::JoinReader& reader) {
   using eprosima::fastdds::dds::SampleInfo;
   reader.TakeAll(
       [&](const wire::Join& j, const SampleInfo& info) {
+        const std::string from = dds::PrefixOf(info.publication_handle);
+        const auto known = peers_.find(j.instance_id());
+        if (known != peers_.end() && known->second.prefix != from) {
+          // An instance id belongs to the participant that announced it first.
+          log_.warn("join for {} from participant {}, but it joined from {}: ignored", j.instance_id(), from,
+                    known->second.prefix);
+          return;
+        }
         Peer& p = peers_[j.instance_id()];
         const bool is_new = p.instance_id.empty();
         p.instance_id = j.instance_id();
@@ -27,7 +35,7 @@ void Admission::Update(dds::JoinReader& reader) {
         p.pid = j.pid();
         p.requested_slot = j.requested_slot();
         p.idle = j.idle();
-        p.prefix = dds::PrefixOf(info.publication_handle);
+        p.prefix = from;
         log_.trace("join sample from {}", p.prefix);
         if (is_new) {
           p.join_order = next_order_++;

@@ -4,6 +4,7 @@
 
 #include "core/simulator.hpp"
 #include "dds/conversions.hpp"
+#include "dds/guid.hpp"
 #include "dds/profiles.hpp"
 #include "dds/validation.hpp"
 #include "loader/scenario_loader.hpp"
@@ -120,13 +121,20 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
   const std::uint32_t n = static_cast<std::uint32_t>(scenario_.agents.size());
   std::vector<bool> have(n, false);
   std::size_t remaining = expect.size();
-  dds::RejectCounter rejects;
   got.clear();
   missing.clear();
   for (;;) {
-    state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo&) {
-      if (auto bad = dds::CheckState(s, run_id, n, {step, step})) {
-        rejects.Count(*bad);
+    state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo& info) {
+      std::optional<dds::Reject> bad = dds::CheckState(s, run_id, n, {step, step});
+      const std::string source = dds::PrefixOf(info.publication_handle);
+      // Slot k's states come only from the participant assigned slot k.
+      if (!bad && source != slot_prefix_[s.agent_id()]) bad = dds::Reject::kForeignWriter;
+      if (bad) {
+        if (run_rejects_.Count(*bad, source)) {
+          log().warn("rejected a state sample from {} ({}: agent {}, run {:016x}, step {}; expected step {}); "
+                     "further rejects from it are counted, not logged",
+                     source, dds::ToString(*bad), s.agent_id(), s.run_id(), s.step(), step);
+        }
         return;
       }
       if (have[s.agent_id()] || std::find(expect.begin(), expect.end(), s.agent_id()) == expect.end()) return;
@@ -157,7 +165,6 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
     wakeup_.WaitUntil(deadline);
   }
   state_reader_->WakeWhenUnread(dds::StateReader::kNeverWake);  // until the next Collect
-  if (rejects.total() > 0) log().debug("step {}: rejected state samples: {}", step, rejects.Summary());
   return true;
 }
 

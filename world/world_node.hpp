@@ -18,6 +18,7 @@
 #include "core/scenario.hpp"
 #include "dds/node_support.hpp"
 #include "dds/topics.hpp"
+#include "dds/validation.hpp"
 #include "world/admission.hpp"
 
 namespace uavsim::world {
@@ -86,6 +87,7 @@ class WorldNode {
   std::unique_ptr<dds::StateReader> state_reader_;
   Admission admission_;
   std::vector<std::string> slot_prefix_;  // participant of each slot in the current run
+  dds::RejectCounter run_rejects_;        // state samples rejected in the current run
   Clock::time_point last_progress_;
 };
 

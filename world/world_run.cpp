@@ -30,11 +30,12 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
   const std::uint32_t n = static_cast<std::uint32_t>(scenario_.agents.size());
   const std::vector<std::uint32_t> plan = PlanSlots(agents, n, log());
   slot_prefix_.assign(n, std::string());
+  run_rejects_.Reset();
+  for (std::size_t i = 0; i < agents.size(); ++i) slot_prefix_[plan[i]] = agents[i].prefix;
   // Every state writer should reach: each agent's reader (its own included:
   // Fast DDS matches endpoints of one participant), the world, the monitors.
   const std::uint32_t readers_expected = n + 1 + options_.monitors;
   for (std::size_t i = 0; i < agents.size(); ++i) {
-    slot_prefix_[plan[i]] = agents[i].prefix;
     wire::Assign a;
     a.instance_id(agents[i].instance_id);
     a.run_id(run_id);
@@ -44,6 +45,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
     a.scenario_yaml(scenario_yaml_);
     a.agent_count(n);
     a.state_readers_expected(readers_expected);
+    a.slot_participants(slot_prefix_);
     assign_writer_->Write(a);
     admission_.MarkBusy(agents[i].instance_id);
     log().info("run {:016x}: slot {} ('{}') -> {}", run_id, plan[i], scenario_.agents[plan[i]].name,
@@ -99,6 +101,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
       PublishEvents(run_id, {lockstep.MarkLost(id)});
       ++lost;
     }
+    if (lockstep.finished()) break;  // every active agent lost: nothing to complete
     if (log().should_log(spdlog::level::trace)) {
       for (const auto& s : got) {
         log().trace("state k={} id={} x={:a} y={:a} z={:a} st={}", k + 1, s.id, s.position_enu_m.x(),
@@ -128,12 +131,14 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
              "{} lost, state hash {:016x}, {:.3f} s wall ({:.0f} steps/s)",
              run_id, core::ToString(outcome.end_reason), outcome.steps, outcome.duration_s, outcome.collisions,
              outcome.waypoints_reached, outcome.waypoints_total, lost, outcome.state_hash, wall_s, steps_per_s);
+  log().info("run {:016x}: rejected state samples: {} (from {} sources)", run_id, run_rejects_.Summary(),
+             run_rejects_.sources());
   std::printf("outcome run=%016" PRIx64 " scenario=%s seed=%" PRIu64 " steps=%" PRIu64
               " duration_s=%.3f collisions=%u waypoints=%u/%u lost=%u end=%s state_hash=%016" PRIx64
-              " wall_s=%.3f steps_per_s=%.1f\n",
+              " wall_s=%.3f steps_per_s=%.1f rejected=%llu\n",
               run_id, outcome.scenario.c_str(), seed, outcome.steps, outcome.duration_s, outcome.collisions,
               outcome.waypoints_reached, outcome.waypoints_total, lost, core::ToString(outcome.end_reason),
-              outcome.state_hash, wall_s, steps_per_s);
+              outcome.state_hash, wall_s, steps_per_s, static_cast<unsigned long long>(run_rejects_.total()));
   std::fflush(stdout);
   return interrupted ? kExitInterrupted : kExitOk;
 }

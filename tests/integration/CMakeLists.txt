@@ -5,6 +5,7 @@ add_executable(integration_tests
   process_harness.cpp
   determinism_test.cpp
   fault_test.cpp
+  rogue_test.cpp
 )
 target_link_libraries(integration_tests PRIVATE uavsim_launch uavsim_loader uavsim_core GTest::gtest_main
   Threads::Threads uavsim_warnings)
@@ -13,6 +14,13 @@ target_compile_definitions(integration_tests PRIVATE
   UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   UAVSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(integration_tests uavsim-world uavsim-agent uavsim-monitor)
+
+# The rogue participant of rogue_test.cpp (domains 130..139 are the
+# rogue-input and message-loss tests').
+add_executable(rogue_publisher rogue_publisher.cpp)
+target_link_libraries(rogue_publisher PRIVATE uavsim_dds uavsim_warnings)
+target_compile_definitions(integration_tests PRIVATE UAVSIM_ROGUE="$<TARGET_FILE:rogue_publisher>")
+add_dependencies(integration_tests rogue_publisher)
 if(TARGET uavsim)
   target_sources(integration_tests PRIVATE cli_run_test.cpp)
   target_compile_definitions(integration_tests PRIVATE UAVSIM_CLI="$<TARGET_FILE:uavsim>")

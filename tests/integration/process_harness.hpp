@@ -38,6 +38,9 @@ class Nodes {
   cli::ChildProcess& StartMonitor(const std::vector<std::string>& extra = {});
   cli::ChildProcess& StartAgent(const std::vector<std::string>& extra = {});
   cli::ChildProcess& StartWorld(const std::string& scenario, const std::vector<std::string>& extra = {});
+  // Any other program (absolute `path`), with its output in dir() like the nodes'.
+  cli::ChildProcess& StartProgram(const std::string& name, const std::string& path,
+                                  const std::vector<std::string>& args);
 
   const std::string& dir() const { return dir_; }
   std::string out_dir() const { return dir_ + "/record"; }

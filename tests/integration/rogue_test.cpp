@@ -1,0 +1,118 @@
+// Rogue DDS input: a participant that is not part of the run publishes bad
+// states (NaN, infinity, wrong run, stale and future steps, unknown agent,
+// a real agent's key from the wrong participant) and oversized ticks on the
+// run's domain while it runs. World, agents and monitor reject them (counted,
+// logged once per source, no crash) and the run's state hash and record are
+// those of the in-process run. Domains 130 and 132 (the rogue-input range).
+#include <cinttypes>
+#include <cstdio>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "core/simulator.hpp"
+#include "loader/scenario_loader.hpp"
+#include "tests/integration/process_harness.hpp"
+
+namespace uavsim::itest {
+namespace {
+
+std::string Hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
+  return buf;
+}
+
+std::size_t Occurrences(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto pos = text.find(needle); pos != std::string::npos; pos = text.find(needle, pos + 1)) ++n;
+  return n;
+}
+
+// The line of `text` containing `marker` ("" if none).
+std::string LineWith(const std::string& text, const std::string& marker) {
+  const auto pos = text.find(marker);
+  if (pos == std::string::npos) return "";
+  const auto begin = text.rfind('\n', pos);
+  const auto end = text.find('\n', pos);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1, end == std::string::npos ? end : end - begin - 1);
+}
+
+void ExpectKinds(const std::string& what, const std::string& line, const std::vector<std::string>& kinds) {
+  for (const auto& k : kinds) {
+    EXPECT_NE(line.find(k + " "), std::string::npos) << what << " did not count " << k << ": " << line;
+  }
+}
+
+void RogueRun(const std::string& name, int domain) {
+  const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
+  const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
+  long separation_rows = 1;  // the CSV header
+  for (const auto& step : reference.steps) {
+    separation_rows += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
+  }
+
+  Nodes nodes("rogue_" + name, domain);
+  cli::ChildProcess& monitor = nodes.StartMonitor();
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) nodes.StartAgent();
+  cli::ChildProcess& rogue = nodes.StartProgram(
+      "rogue", UAVSIM_ROGUE, {"--domain", std::to_string(domain), "--rounds", "40", "--timeout-s", "60"});
+  // Paced (ticks every dt/10) so the rogue's samples arrive during the run.
+  cli::ChildProcess& world = nodes.StartWorld(
+      Scenario(name), {"--monitors", "1", "--join-timeout-s", "20", "--mode", "realtime", "--speed", "10"});
+  ASSERT_TRUE(world.WaitFor(60.0)) << "world still running after 60 s";
+  EXPECT_EQ(world.exit_code(), 0) << nodes.StderrOf(world);
+  ASSERT_TRUE(rogue.WaitFor(20.0)) << "rogue still running";
+  const std::string rogue_out = nodes.StdoutOf(rogue);
+  EXPECT_EQ(rogue.exit_code(), 0) << rogue_out << nodes.StderrOf(rogue);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(rogue_out, m, std::regex("rogue participant ([0-9a-f]{24})"))) << rogue_out;
+  const std::string rogue_prefix = m[1];
+  ASSERT_TRUE(std::regex_search(rogue_out, m, std::regex("rogue rounds ([0-9]+)"))) << rogue_out;
+  EXPECT_GE(std::stoi(m[1]), 10) << "the rogue answered too few ticks to test anything: " << rogue_out;
+
+  // The run is the in-process run.
+  const auto outcome = OutcomeOf(nodes.StdoutOf(world));
+  ASSERT_FALSE(outcome.empty()) << nodes.StdoutOf(world) << nodes.StderrOf(world);
+  EXPECT_EQ(outcome.at("state_hash"), Hex(reference.outcome.state_hash));
+  EXPECT_EQ(outcome.at("steps"), std::to_string(reference.outcome.steps));
+  EXPECT_EQ(outcome.at("lost"), "0");
+  EXPECT_GT(std::stoul(outcome.at("rejected")), 0u);
+
+  // World: every kind counted, the rogue logged once.
+  const std::string world_err = nodes.StderrOf(world);
+  ExpectKinds("world", LineWith(world_err, "rejected state samples:"),
+              {"non-finite", "wrong-run", "stale-step", "future-step", "unknown-agent", "foreign-writer"});
+  EXPECT_EQ(Occurrences(world_err, "sample from " + rogue_prefix), 1u) << world_err;
+
+  EXPECT_TRUE(nodes.WaitAll(15.0)) << "processes still running 15 s after the world";
+  // Agents: states of every kind and the oversized ticks counted; the rogue logged once.
+  for (cli::ChildProcess* agent : nodes.agents()) {
+    EXPECT_EQ(agent->exit_code(), 0) << nodes.StderrOf(*agent);
+    const std::string err = nodes.StderrOf(*agent);
+    ExpectKinds("agent", LineWith(err, "rejected samples:"),
+                {"non-finite", "wrong-run", "stale-step", "future-step", "unknown-agent", "foreign-writer",
+                 "oversized"});
+    EXPECT_EQ(Occurrences(err, "sample from " + rogue_prefix), 1u) << err;
+  }
+  // Monitor: the run's record is unchanged; rejects in the summary and the
+  // wrong-run states (of no assigned run) counted at exit.
+  EXPECT_EQ(monitor.exit_code(), 0) << nodes.StderrOf(monitor);
+  const std::string monitor_err = nodes.StderrOf(monitor);
+  EXPECT_EQ(Occurrences(monitor_err, "sample from " + rogue_prefix), 1u) << monitor_err;
+  ExpectKinds("monitor", LineWith(monitor_err, "rejected samples of no assigned run:"), {"wrong-run"});
+  const std::string dir = nodes.out_dir() + "/run-" + outcome.at("run");
+  const std::string summary = ReadFile(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"state_hash\": \"" + Hex(reference.outcome.state_hash) + "\""), std::string::npos)
+      << summary;
+  ExpectKinds("monitor", LineWith(summary, "\"rejected_samples\""),
+              {"non-finite", "future-step", "unknown-agent", "foreign-writer", "oversized"});
+  const std::string separations = ReadFile(dir + "/separations.csv");
+  EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
+}
+
+TEST(RogueInput, S2HeadOnRejectsRogueSamplesHashUnchanged) { RogueRun("s2_head_on", 130); }
+TEST(RogueInput, S3ConcentricRejectsRogueSamplesHashUnchanged) { RogueRun("s3_concentric", 132); }
+
+}  // namespace
+}  // namespace uavsim::itest
