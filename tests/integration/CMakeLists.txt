@@ -6,6 +6,7 @@ add_executable(integration_tests
   determinism_test.cpp
   fault_test.cpp
   rogue_test.cpp
+  loss_test.cpp
 )
 target_link_libraries(integration_tests PRIVATE uavsim_launch uavsim_loader uavsim_core GTest::gtest_main
   Threads::Threads uavsim_warnings)

@@ -1,0 +1,69 @@
+// Message loss: every process of the run (world, agents, monitor) sends over
+// Fast DDS's lossy UDPv4 test transport (--loss-percent: data, heartbeat,
+// ack/nack and gap messages dropped at that rate; no shared memory, no
+// data-sharing). Reliable QoS repairs the losses: the run gives the state
+// hash of the loss-free (in-process) run and the monitor's record is whole.
+// Domains 134..137.
+#include <cinttypes>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "core/simulator.hpp"
+#include "loader/scenario_loader.hpp"
+#include "tests/integration/process_harness.hpp"
+
+namespace uavsim::itest {
+namespace {
+
+std::string Hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
+  return buf;
+}
+
+void LossyRun(const std::string& name, int percent, int domain) {
+  const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
+  const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
+  long separation_rows = 1;  // the CSV header
+  for (const auto& step : reference.steps) {
+    separation_rows += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
+  }
+  const std::vector<std::string> loss{"--loss-percent", std::to_string(percent)};
+  Nodes nodes("loss_" + name + "_" + std::to_string(percent), domain);
+  cli::ChildProcess& monitor = nodes.StartMonitor(loss);
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) nodes.StartAgent(loss);
+  std::vector<std::string> world_args{"--monitors", "1", "--join-timeout-s", "30"};
+  world_args.insert(world_args.end(), loss.begin(), loss.end());
+  cli::ChildProcess& world = nodes.StartWorld(Scenario(name), world_args);
+  ASSERT_TRUE(world.WaitFor(100.0)) << "world still running after 100 s";
+  EXPECT_EQ(world.exit_code(), 0) << nodes.StderrOf(world);
+  const std::string world_err = nodes.StderrOf(world);
+  EXPECT_NE(world_err.find("lossy test transport: " + std::to_string(percent) + " %"), std::string::npos)
+      << world_err;
+  const auto outcome = OutcomeOf(nodes.StdoutOf(world));
+  ASSERT_FALSE(outcome.empty()) << nodes.StdoutOf(world) << world_err;
+  EXPECT_EQ(outcome.at("state_hash"), Hex(reference.outcome.state_hash));
+  EXPECT_EQ(outcome.at("steps"), std::to_string(reference.outcome.steps));
+  EXPECT_EQ(outcome.at("lost"), "0");
+  std::printf("%s at %d %% loss: %s s wall, %s steps/s\n", name.c_str(), percent, outcome.at("wall_s").c_str(),
+              outcome.at("steps_per_s").c_str());
+
+  EXPECT_TRUE(nodes.WaitAll(20.0)) << "processes still running 20 s after the world";
+  EXPECT_EQ(monitor.exit_code(), 0) << nodes.StderrOf(monitor);
+  for (cli::ChildProcess* agent : nodes.agents()) EXPECT_EQ(agent->exit_code(), 0) << nodes.StderrOf(*agent);
+  const std::string dir = nodes.out_dir() + "/run-" + outcome.at("run");
+  const std::string summary = ReadFile(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"state_hash\": \"" + Hex(reference.outcome.state_hash) + "\""), std::string::npos)
+      << summary;
+  const std::string separations = ReadFile(dir + "/separations.csv");
+  EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
+}
+
+TEST(MessageLoss, S2HeadOnAt1PercentSameHash) { LossyRun("s2_head_on", 1, 134); }
+TEST(MessageLoss, S3ConcentricAt1PercentSameHash) { LossyRun("s3_concentric", 1, 135); }
+TEST(MessageLoss, S2HeadOnAt5PercentSameHash) { LossyRun("s2_head_on", 5, 136); }
+TEST(MessageLoss, S3ConcentricAt5PercentSameHash) { LossyRun("s3_concentric", 5, 137); }
+
+}  // namespace
+}  // namespace uavsim::itest
