@@ -168,6 +168,7 @@ void AgentNode::HandleTicks() {
       return;
     }
     run_->last_tick_at = Clock::now();
+    run_->ticked = true;
     if (t.command() == wire::TICK_END) {
       EndRun("end of run");
       return;
@@ -257,9 +258,10 @@ void AgentNode::EndRun(const char* why) {
 std::optional<int> AgentNode::CheckWorld() {
   const bool world_matched = !world_prefix_.empty() && tick_reader_->matched().Has(world_prefix_);
   if (world_matched && tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
-  if (run_ && Clock::now() - run_->last_tick_at > Seconds(options_.world_timeout_s)) {
-    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting",
-                options_.world_timeout_s, run_->run_id);
+  const double limit_s = run_ && run_->ticked ? options_.world_timeout_s : options_.start_timeout_s;
+  if (run_ && Clock::now() - run_->last_tick_at > Seconds(limit_s)) {
+    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", limit_s,
+                run_->run_id);
     return kExitWorldLost;
   }
   if (world_seen_alive_ && (!world_matched || tick_reader_->alive_writers() == 0)) {

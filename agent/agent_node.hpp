@@ -30,6 +30,9 @@ struct AgentOptions {
   dds::NodeOptions node;
   int requested_slot = -1;         // --slot, -1 = any
   double world_timeout_s = 3.0;    // no tick for this long in a run: world lost
+  // Before a run's first tick the world waits up to its --start-timeout-s
+  // (10 s) for every agent's state 0: no tick for this long then is a lost world.
+  double start_timeout_s = 12.0;
   double ready_timeout_s = 5.0;    // wait this long for state readers to match
   bool persist = false;            // survive the world leaving (serve the next world)
 };
@@ -58,6 +61,7 @@ class AgentNode {
     std::uint32_t readers_expected = 0;
     Clock::time_point assigned_at;
     Clock::time_point last_tick_at;
+    bool ticked = false;                // a tick of the run came
     std::optional<wire::Tick> pending;  // tick waiting for states
     // step -> agent id -> state of that step (others only).
     std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;

@@ -117,6 +117,7 @@ void MonitorNode::HandleAssigns() {
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
     last_tick_at_ = Clock::now();
+    ticked_ = false;
     log().info("run {:016x}: scenario '{}', seed {}, {} agents -> {}", a.run_id(), r.info.scenario, a.seed(),
                a.agent_count(), recorder_->Location(a.run_id()));
     // States of this run that came before its assignment.
@@ -149,6 +150,7 @@ void MonitorNode::HandleTicks() {
       return;
     }
     last_tick_at_ = Clock::now();
+    ticked_ = true;
     r.ticks[t.step()] = t.active();
     if (t.command() == wire::TICK_END) r.ended = true;
     RecordCompleteSteps(r);
@@ -162,6 +164,7 @@ void MonitorNode::HandleStates() {
 }
 
 void MonitorNode::OnState(const wire::State& s, const std::string& source) {
+  if (recorded_runs_.count(s.run_id()) != 0) return;  // late: the run's summary is written
   const auto it = runs_.find(s.run_id());
   if (it == runs_.end() || !it->second.scenario) {
     if (held_.size() >= kMaxHeldStates) {
@@ -262,6 +265,7 @@ void MonitorNode::HandleOutcomes() {
     log().info("run {:016x} recorded: {} steps, {} collisions, {} lost, hash {:016x}, {} separation steps -> {}",
                o.run_id(), o.steps(), o.collisions(), o.agents_lost(), o.state_hash(), r.recorded_steps,
                recorder_->Location(o.run_id()));
+    recorded_runs_.insert(o.run_id());
     runs_.erase(o.run_id());
     if (current_run_ == o.run_id()) current_run_.reset();
   });
@@ -269,9 +273,9 @@ void MonitorNode::HandleOutcomes() {
 
 std::optional<int> MonitorNode::CheckWorld() {
   if (tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
-  if (current_run_ && Clock::now() - last_tick_at_ > std::chrono::duration<double>(options_.world_timeout_s)) {
-    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", options_.world_timeout_s,
-                *current_run_);
+  const double limit_s = ticked_ ? options_.world_timeout_s : options_.start_timeout_s;
+  if (current_run_ && Clock::now() - last_tick_at_ > std::chrono::duration<double>(limit_s)) {
+    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", limit_s, *current_run_);
     return kExitWorldLost;
   }
   if (world_seen_alive_ && (tick_reader_->matched().count() == 0 || tick_reader_->alive_writers() == 0)) {

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct MonitorOptions {
   std::string out_dir = "out";
   std::string record_path;       // SQLite run record (--record); empty = files under out_dir
   double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
+  double start_timeout_s = 12.0; // the same before the run's first tick (the world's start phase)
 };
 
 inline constexpr int kExitOk = 0;
@@ -91,9 +93,11 @@ class MonitorNode {
     std::string source;
   };
   std::deque<HeldState> held_;
+  std::set<std::uint64_t> recorded_runs_;  // runs whose summary is written: late samples dropped
   dds::RejectCounter stray_rejects_;
   std::optional<std::uint64_t> current_run_;
   Clock::time_point last_tick_at_;
+  bool ticked_ = false;  // a tick of the current run came
   bool world_seen_alive_ = false;
   bool shutdown_ = false;
 };

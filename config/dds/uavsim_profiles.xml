@@ -39,6 +39,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="uavsim.join.reader">
       <topic>
@@ -67,6 +72,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="uavsim.assign.reader">
       <topic>
@@ -180,6 +190,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="uavsim.event.reader">
       <topic>
@@ -201,6 +216,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="uavsim.outcome.reader">
       <topic>
