@@ -12,6 +12,7 @@
 #include "cli/shm_cleanup.hpp"
 #include "dds/conversions.hpp"
 #include "dds/dds_error.hpp"
+#include "dds/node_options.hpp"
 #include "dds/profiles.hpp"
 #include "dds/validation.hpp"
 #include "monitor/file_recorder.hpp"
@@ -99,6 +100,14 @@ TEST(Validation, TickAndEventRejections) {
   t.command(wire::TICK_SHUTDOWN);
   EXPECT_FALSE(CheckTick(t, 99, 3)) << "shutdown applies to every run";
 
+  t.command(wire::TICK_STEP);
+  std::vector<std::uint32_t> huge(100000);
+  for (std::uint32_t i = 0; i < huge.size(); ++i) huge[i] = i;
+  t.active(huge);
+  EXPECT_EQ(CheckTick(t, 1, 3), Reject::kOversized);
+  t.active({0, 1, 2, 2});
+  EXPECT_EQ(CheckTick(t, 1, 3), Reject::kOversized) << "more entries than agents";
+
   core::Event e;
   e.type = core::EventType::kCollision;
   e.agent_a = 0;
@@ -176,4 +185,34 @@ TEST(ShmCleaner, RemovesOnlyWhatIsAttributable) {
 }
 
 }  // namespace
+TEST(Validation, RejectCounterCountsPerKindAndSource) {
+  RejectCounter c;
+  EXPECT_EQ(c.Summary(), "none");
+  EXPECT_TRUE(c.Count(Reject::kForeignWriter, "aa"));
+  EXPECT_FALSE(c.Count(Reject::kNonFinite, "aa")) << "a source is new only once";
+  EXPECT_TRUE(c.Count(Reject::kOversized, "bb"));
+  c.Count(Reject::kForeignWriter);
+  EXPECT_EQ(c.total(), 4u);
+  EXPECT_EQ(c.sources(), 2u);
+  EXPECT_EQ(c.Summary(), "non-finite 1, foreign-writer 2, oversized 1");
+  c.Reset();
+  EXPECT_EQ(c.total(), 0u);
+  EXPECT_TRUE(c.Count(Reject::kWrongRun, "aa"));
+}
+
+TEST(NodeOptions, LossPercentParsedAndForwarded) {
+  NodeOptions options;
+  CLI::App app;
+  AddSharedNodeOptions(app, options);
+  app.parse(std::vector<std::string>{"7", "--loss-percent"});  // CLI11 parses a reversed vector
+  EXPECT_EQ(options.loss_percent, 7);
+  EXPECT_EQ(ForwardedNodeArgs(options), (std::vector<std::string>{"--loss-percent", "7"}));
+  NodeOptions none;
+  EXPECT_TRUE(ForwardedNodeArgs(none).empty()) << "no loss: nothing forwarded";
+  CLI::App bad;
+  NodeOptions o2;
+  AddSharedNodeOptions(bad, o2);
+  EXPECT_THROW(bad.parse(std::vector<std::string>{"101", "--loss-percent"}), CLI::ParseError);
+}
+
 }  // namespace uavsim::dds
