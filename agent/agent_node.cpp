@@ -26,6 +26,13 @@ std::string LoggerName(int slot) {
 
 AgentNode::AgentNode(AgentOptions options) : options_(std::move(options)) {
   log_ = dds::MakeLogger(LoggerName(options_.requested_slot), options_.node.log_level);
+  if (const double f = dds::LossTimeoutScale(options_.node.loss_percent); f > 1.0) {
+    options_.world_timeout_s *= f;
+    options_.start_timeout_s *= f;
+    options_.ready_timeout_s *= f;
+    log().info("{} % loss: deadlines scaled by {:.2f} (world lost after {:.1f} s without a tick)",
+               options_.node.loss_percent, f, options_.world_timeout_s);
+  }
   stop_ = std::make_unique<dds::StopSignal>(wakeup_);
   instance_id_ = dds::MakeInstanceId();
   const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);

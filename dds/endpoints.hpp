@@ -25,6 +25,18 @@
 
 namespace uavsim::dds {
 
+// Under loss, liveliness assertions are lost too: a lease `scale` times as
+// long (and announcements as far apart) keeps a live peer from lapsing.
+inline void ScaleLiveliness(eprosima::fastdds::dds::LivelinessQosPolicy& l, double scale) {
+  auto scaled = [scale](eprosima::fastrtps::Duration_t& d) {
+    if (d == eprosima::fastrtps::c_TimeInfinite) return;
+    const double s = (static_cast<double>(d.seconds) + d.nanosec * 1e-9) * scale;
+    d = eprosima::fastrtps::Duration_t(s);
+  };
+  scaled(l.lease_duration);
+  scaled(l.announcement_period);
+}
+
 // Remote endpoints currently matched, counted per participant prefix.
 class MatchSet {
  public:
@@ -60,7 +72,10 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     DataWriterQos qos;
     CheckRc(participant.publisher()->get_datawriter_qos_from_profile(WriterProfile(topic), qos),
             "get_datawriter_qos_from_profile(" + WriterProfile(topic) + ")");
-    if (participant.lossy()) qos.data_sharing().off();
+    if (participant.lossy()) {
+      qos.data_sharing().off();
+      ScaleLiveliness(qos.liveliness(), participant.loss_scale());
+    }
     writer_ = CheckCreated(participant.publisher()->create_datawriter(t, qos, this, StatusMask::all()),
                            "create_datawriter(" + TopicName(topic) + ")");
     participant.log().debug("writer {}: {}", TopicName(topic), DescribeWriterQos(writer_->get_qos()));
@@ -112,7 +127,10 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     DataReaderQos qos;
     CheckRc(participant.subscriber()->get_datareader_qos_from_profile(ReaderProfile(topic), qos),
             "get_datareader_qos_from_profile(" + ReaderProfile(topic) + ")");
-    if (participant.lossy()) qos.data_sharing().off();
+    if (participant.lossy()) {
+      qos.data_sharing().off();
+      ScaleLiveliness(qos.liveliness(), participant.loss_scale());
+    }
     reader_ = CheckCreated(participant.subscriber()->create_datareader(t, qos, this, StatusMask::all()),
                            "create_datareader(" + TopicName(topic) + ")");
     participant.log().debug("reader {}: {}", TopicName(topic), DescribeReaderQos(reader_->get_qos()));

@@ -1,6 +1,17 @@
 #include "dds/node_options.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace uavsim::dds {
+
+double LossTimeoutScale(int loss_percent) {
+  if (loss_percent <= 0) return 1.0;
+  if (loss_percent >= 100) return 1e6;  // nothing gets through
+  const double through = std::pow(1.0 - loss_percent / 100.0, 3);  // heartbeat, ack/nack, data
+  const double periods = std::log(1e-6) / std::log(1.0 - through);
+  return std::max(1.0, periods / 7.0);
+}
 
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options) {
   app.add_option("--profiles", options.profiles,

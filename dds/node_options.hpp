@@ -22,6 +22,16 @@ struct NodeOptions {
   int loss_percent = 0;
 };
 
+// How much longer than on a loss-free network a lost sample may take to be
+// repaired at `loss_percent` loss (1 for no loss). A repair needs a
+// heartbeat, the reader's ack/nack and the resent data to get through, each
+// dropped at that rate, once per 0.1 s heartbeat period: the factor is the
+// number of periods after which a sample is still missing with probability
+// below 1e-6, relative to the 7 periods of 5 % loss (the defaults hold up to
+// 5 %). E.g. 10 %: 1.6, 20 %: 2.9, 30 %: 4.7. The nodes multiply their
+// deadlines (agent lost, world lost, start, liveliness lease) by it.
+double LossTimeoutScale(int loss_percent);
+
 // Adds the options of NodeOptions that every child of a run shares (all but
 // the domain id and the log level): --profiles, --loss-percent, ...
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options);

@@ -27,6 +27,7 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
   if (options.loss_percent > 0) {
     UseLossyTransport(qos, options.loss_percent);
     lossy_ = true;
+    loss_scale_ = LossTimeoutScale(options.loss_percent);
     log_.info("lossy test transport: {} % of sent messages dropped, shared memory and data-sharing off",
               options.loss_percent);
   }

@@ -39,6 +39,8 @@ class Participant {
   // True when built with NodeOptions::loss_percent > 0: endpoints must not
   // use data-sharing, which would bypass the lossy transport.
   bool lossy() const { return lossy_; }
+  // LossTimeoutScale of the loss percentage (1 without loss).
+  double loss_scale() const { return loss_scale_; }
   // Hex GUID prefix of this participant (see guid.hpp).
   std::string prefix() const;
 
@@ -50,6 +52,7 @@ class Participant {
   spdlog::logger& log_;
   int domain_id_;
   bool lossy_ = false;
+  double loss_scale_ = 1.0;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

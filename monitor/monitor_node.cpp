@@ -22,6 +22,12 @@ MonitorNode::MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> re
     : options_(std::move(options)),
       recorder_(std::move(recorder)),
       log_(dds::MakeLogger("monitor", options_.node.log_level)) {
+  if (const double f = dds::LossTimeoutScale(options_.node.loss_percent); f > 1.0) {
+    options_.world_timeout_s *= f;
+    options_.start_timeout_s *= f;
+    log().info("{} % loss: deadlines scaled by {:.2f} (world lost after {:.1f} s without a tick)",
+               options_.node.loss_percent, f, options_.world_timeout_s);
+  }
   stop_ = std::make_unique<dds::StopSignal>(wakeup_);
   const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
   dds::LoadProfiles(profiles);

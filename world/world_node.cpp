@@ -25,6 +25,12 @@ WorldNode::WorldNode(core::Scenario scenario, WorldOptions options)
       options_(std::move(options)),
       log_(dds::MakeLogger("world", options_.node.log_level)),
       admission_(*log_) {
+  if (const double f = dds::LossTimeoutScale(options_.node.loss_percent); f > 1.0) {
+    options_.lost_deadline_s *= f;
+    options_.start_timeout_s *= f;
+    log().info("{} % loss: deadlines scaled by {:.2f} (agent lost after {:.1f} s, start {:.1f} s)",
+               options_.node.loss_percent, f, options_.lost_deadline_s, options_.start_timeout_s);
+  }
   stop_ = std::make_unique<dds::StopSignal>(wakeup_);
   const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
   dds::LoadProfiles(profiles);
