@@ -82,7 +82,10 @@ int AgentNode::Run() {
     if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
     wakeup_.WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
   }
-  log().info("shutdown command: exiting");
+  // Let every reader (a monitor behind, repairing a loss) get our last states.
+  const auto rc = state_writer_->get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(options_.world_timeout_s));
+  log().info("shutdown command: exiting{}",
+             rc == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ? "" : " (states not acknowledged by every reader)");
   return kExitOk;
 }
 

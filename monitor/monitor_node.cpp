@@ -64,6 +64,7 @@ int MonitorNode::Run() {
     HandleStates();
     HandleEvents();
     HandleOutcomes();
+    FlushOutcomes(false);
     if (shutdown_) break;
     if (auto rc = CheckWorld()) return *rc;
     // States come one per agent per step: wake once per step's worth of them.
@@ -75,12 +76,17 @@ int MonitorNode::Run() {
   }
   // States may still be on their way when the shutdown comes: give the
   // recorder a moment to complete the runs whose outcome it has.
-  const auto drain_until = Clock::now() + std::chrono::seconds(2);
-  while (recorder_->Busy() && Clock::now() < drain_until && !stop_->requested()) {
+  const auto drain_until = Clock::now() + std::chrono::duration<double>(std::max(2.0, options_.world_timeout_s));
+  for (;;) {
+    HandleTicks();
     HandleStates();
     HandleEvents();
-    if (recorder_->Busy()) wakeup_.WaitFor(std::chrono::milliseconds(20));
+    HandleOutcomes();
+    const bool busy = FlushOutcomes(false) > 0 || recorder_->Busy();
+    if (!busy || Clock::now() >= drain_until || stop_->requested()) break;
+    wakeup_.WaitFor(std::chrono::milliseconds(20));
   }
+  FlushOutcomes(true);
   for (const auto& h : held_) stray_rejects_.Count(dds::Reject::kWrongRun, h.source);
   held_.clear();
   log().info("shutdown command: exiting; rejected samples of no assigned run: {} (from {} sources)",
@@ -258,6 +264,34 @@ void MonitorNode::HandleOutcomes() {
       log().error("run {:016x}: outcome rejected ({})", o.run_id(), dds::ToString(*bad));
       return;
     }
+    if (!r.outcome) {
+      r.outcome = o;
+      r.outcome_at = Clock::now();
+    }
+  });
+}
+
+std::size_t MonitorNode::FlushOutcomes(bool force) {
+  std::size_t held = 0;
+  for (auto it = runs_.begin(); it != runs_.end();) {
+    RunData& r = it->second;
+    if (!r.outcome) {
+      ++it;
+      continue;
+    }
+    const wire::Outcome& o = *r.outcome;
+    // Complete: every step 0..steps recorded (the last by the end tick).
+    const bool complete = r.recorded_steps > o.steps();
+    const bool late = Clock::now() - r.outcome_at > std::chrono::duration<double>(options_.world_timeout_s);
+    if (!complete && !late && !force) {
+      ++held;
+      ++it;
+      continue;
+    }
+    if (!complete) {
+      log().warn("run {:016x}: {} of {} steps recorded when the summary was cut", o.run_id(), r.recorded_steps,
+                 o.steps() + 1);
+    }
     // Events are reliable and come from the same writer participant, but on
     // another topic: take what is there before the summary is cut.
     HandleEvents();
@@ -272,9 +306,10 @@ void MonitorNode::HandleOutcomes() {
                o.run_id(), o.steps(), o.collisions(), o.agents_lost(), o.state_hash(), r.recorded_steps,
                recorder_->Location(o.run_id()));
     recorded_runs_.insert(o.run_id());
-    runs_.erase(o.run_id());
     if (current_run_ == o.run_id()) current_run_.reset();
-  });
+    it = runs_.erase(it);
+  }
+  return held;
 }
 
 std::optional<int> MonitorNode::CheckWorld() {

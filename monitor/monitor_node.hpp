@@ -57,6 +57,10 @@ class MonitorNode {
     std::string world_prefix;              // participant that assigned the run
     std::uint64_t recorded_steps = 0;
     bool ended = false;
+    // The outcome, held until every step is recorded (states lost on the
+    // way are still being repaired) or a grace period passed.
+    std::optional<wire::Outcome> outcome;
+    Clock::time_point outcome_at;
   };
   RunData& Data(std::uint64_t run_id);
   void HandleAssigns();
@@ -69,6 +73,9 @@ class MonitorNode {
   void Reject(RunData& r, dds::Reject why, const std::string& source, const char* what);
   void HandleEvents();
   void HandleOutcomes();
+  // Writes the summary of runs whose outcome came, once complete (or `force`).
+  // Returns the number of outcomes still held.
+  std::size_t FlushOutcomes(bool force);
   void RecordCompleteSteps(RunData& r);
   std::optional<int> CheckWorld();
   spdlog::logger& log() { return *log_; }
