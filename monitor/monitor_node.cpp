@@ -257,11 +257,16 @@ void MonitorNode::HandleEvents() {
 }
 
 void MonitorNode::HandleOutcomes() {
-  outcome_reader_->TakeAll([&](const wire::Outcome& o, const SampleInfo&) {
+  outcome_reader_->TakeAll([&](const wire::Outcome& o, const SampleInfo& info) {
     RunData& r = Data(o.run_id());
     if (auto bad = dds::CheckOutcome(o)) {
       r.rejects.Count(*bad);
       log().error("run {:016x}: outcome rejected ({})", o.run_id(), dds::ToString(*bad));
+      return;
+    }
+    if (!r.scenario) {  // a run this monitor was never assigned (another run on the domain)
+      stray_rejects_.Count(dds::Reject::kWrongRun, dds::PrefixOf(info.publication_handle));
+      runs_.erase(o.run_id());
       return;
     }
     if (!r.outcome) {
