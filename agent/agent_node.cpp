@@ -83,9 +83,9 @@ int AgentNode::Run() {
     wakeup_.WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states.
-  const auto rc = state_writer_->get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(options_.world_timeout_s));
-  log().info("shutdown command: exiting{}",
-             rc == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ? "" : " (states not acknowledged by every reader)");
+  const bool acked = state_writer_->get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+                         options_.world_timeout_s)) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  log().info("shutdown command: exiting{}", acked ? "" : " (states not acknowledged by every reader)");
   return kExitOk;
 }
 
