@@ -30,6 +30,9 @@ struct AgentOptions {
   dds::NodeOptions node;
   int requested_slot = -1;         // --slot, -1 = any
   double world_timeout_s = 3.0;    // no tick for this long in a run: world lost
+  // Before a run's first tick the world waits up to its --start-timeout-s
+  // (10 s) for every agent's state 0: no tick for this long then is a lost world.
+  double start_timeout_s = 12.0;
   double ready_timeout_s = 5.0;    // wait this long for state readers to match
   bool persist = false;            // survive the world leaving (serve the next world)
 };
@@ -58,10 +61,12 @@ class AgentNode {
     std::uint32_t readers_expected = 0;
     Clock::time_point assigned_at;
     Clock::time_point last_tick_at;
+    bool ticked = false;                // a tick of the run came
     std::optional<wire::Tick> pending;  // tick waiting for states
     // step -> agent id -> state of that step (others only).
     std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;
     dds::RejectCounter rejects;
+    std::vector<std::string> slot_prefix;  // participant flying each slot (from the assignment)
     std::uint64_t steps_done = 0;
   };
 
@@ -74,6 +79,8 @@ class AgentNode {
   // How many unread state samples make a step possible (kNeverWake if none).
   std::uint64_t StatesNeeded() const;
   void EndRun(const char* why);
+  // Counts a rejected sample of the current run; logs it the first time per source.
+  void Reject(dds::Reject why, const std::string& source, const char* what);
   // Returns an exit code if the world is gone, else nullopt.
   std::optional<int> CheckWorld();
   spdlog::logger& log() { return *log_; }

@@ -14,6 +14,7 @@ add_library(uavsim_dds STATIC
   participant.cpp
   discovery.cpp
   security.cpp
+  lossy_transport.cpp
   conversions.cpp
   validation.cpp
   node_support.cpp

@@ -1,5 +1,7 @@
 #include "dds/node_options.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "dds/address_list.hpp"
@@ -23,6 +25,14 @@ CLI::Validator AddressListValidator(std::uint16_t default_port) {
 
 }  // namespace
 
+double LossTimeoutScale(int loss_percent) {
+  if (loss_percent <= 0) return 1.0;
+  if (loss_percent >= 100) return 1e6;  // nothing gets through
+  const double through = std::pow(1.0 - loss_percent / 100.0, 3);  // heartbeat, ack/nack, data
+  const double periods = std::log(1e-6) / std::log(1.0 - through);
+  return std::max(1.0, periods / 7.0);
+}
+
 void AddSharedNodeOptions(CLI::App& app, NodeOptions& options) {
   app.add_option("--profiles", options.profiles,
                  "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or "
@@ -44,6 +54,10 @@ void AddSharedNodeOptions(CLI::App& app, NodeOptions& options) {
                  "DDS-Security on: the directory made by scripts/make-security.sh (CAs, governance, "
                  "one sub-directory per identity)")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--loss-percent", options.loss_percent,
+                 "test: drop this percentage of sent RTPS messages (data, heartbeat, ack/nack, gap) over "
+                 "Fast DDS's lossy UDP test transport, shared memory and data-sharing off")
+      ->check(CLI::Range(0, 100));
 }
 
 std::vector<std::string> ForwardedNodeArgs(const NodeOptions& options) {
@@ -64,6 +78,10 @@ std::vector<std::string> ForwardedNodeArgs(const NodeOptions& options) {
     // Absolute: a child may resolve it from another directory.
     args.push_back("--secure");
     args.push_back(std::filesystem::absolute(options.secure_dir).string());
+  }
+  if (options.loss_percent > 0) {
+    args.push_back("--loss-percent");
+    args.push_back(std::to_string(options.loss_percent));
   }
   return args;
 }

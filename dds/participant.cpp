@@ -5,6 +5,7 @@
 #include "dds/dds_error.hpp"
 #include "dds/discovery.hpp"
 #include "dds/guid.hpp"
+#include "dds/lossy_transport.hpp"
 #include "dds/profiles.hpp"
 #include "dds/qos_log.hpp"
 #include "dds/security.hpp"
@@ -30,6 +31,13 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
   const std::string discovery = ApplyDiscovery(options, domain_id, qos);
   if (!discovery.empty()) log_.info("discovery: {}", discovery);
   qos.name(name);
+  if (options.loss_percent > 0) {
+    UseLossyTransport(qos, options.loss_percent);
+    lossy_ = true;
+    loss_scale_ = LossTimeoutScale(options.loss_percent);
+    log_.info("lossy test transport: {} % of sent messages dropped, shared memory and data-sharing off",
+              options.loss_percent);
+  }
   const SecurityFiles security = ApplySecurity(options, name, qos);
   participant_ = CheckCreated(
       factory->create_participant(domain_id, qos),

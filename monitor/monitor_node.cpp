@@ -6,6 +6,7 @@
 
 #include "core/run_tracker.hpp"
 #include "dds/conversions.hpp"
+#include "dds/guid.hpp"
 #include "dds/profiles.hpp"
 #include "loader/scenario_loader.hpp"
 
@@ -14,12 +15,20 @@ namespace uavsim::monitor {
 namespace {
 using eprosima::fastdds::dds::SampleInfo;
 constexpr std::uint32_t kMaxAgents = 256;  // max_instances of the state topic
+constexpr std::size_t kMaxHeldStates = 4096;  // states of not yet assigned runs
 }  // namespace
 
 MonitorNode::MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder)
     : options_(std::move(options)),
       recorder_(std::move(recorder)),
       log_(dds::MakeLogger("monitor", options_.node.log_level)) {
+  if (const double f = dds::LossTimeoutScale(options_.node.loss_percent); f > 1.0) {
+    options_.world_timeout_s *= f;
+    options_.start_timeout_s *= f;
+    options_.gap_after_s *= f;
+    log().info("{} % loss: deadlines scaled by {:.2f} (world lost after {:.1f} s without a tick)",
+               options_.node.loss_percent, f, options_.world_timeout_s);
+  }
   stop_ = std::make_unique<dds::StopSignal>(wakeup_);
   const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
   dds::LoadProfiles(profiles);
@@ -73,7 +82,8 @@ int MonitorNode::Run() {
   const auto pending = [&] {
     return std::any_of(runs_.begin(), runs_.end(), [](const auto& kv) { return kv.second.summary.has_value(); });
   };
-  const auto drain_until = Clock::now() + std::chrono::seconds(2);
+  const auto drain_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(std::max(2.0, options_.world_timeout_s)));
   while (pending() && Clock::now() < drain_until && !stop_->requested()) {
     HandleAssigns();
     HandleTicks();
@@ -92,9 +102,13 @@ int MonitorNode::Run() {
     }
     const bool closed = FinishRun(r, true);
     if (closed && current_run_ == it->first) current_run_.reset();
+    if (closed) recorded_runs_.insert(it->first);
     it = closed ? runs_.erase(it) : std::next(it);
   }
-  log().info("shutdown command: exiting");
+  for (const auto& h : held_) stray_rejects_.Count(dds::Reject::kWrongRun, h.source);
+  held_.clear();
+  log().info("shutdown command: exiting; rejected samples of no assigned run: {} (from {} sources)",
+             stray_rejects_.Summary(), stray_rejects_.sources());
   return kExitOk;
 }
 
@@ -108,7 +122,7 @@ MonitorNode::RunData& MonitorNode::Data(std::uint64_t run_id) {
 }
 
 void MonitorNode::HandleAssigns() {
-  assign_reader_->TakeAll([&](const wire::Assign& a, const SampleInfo&) {
+  assign_reader_->TakeAll([&](const wire::Assign& a, const SampleInfo& info) {
     RunData& r = Data(a.run_id());
     if (r.scenario) return;  // every agent's assignment carries the same scenario
     try {
@@ -117,6 +131,14 @@ void MonitorNode::HandleAssigns() {
       log().error("run {:016x}: assigned scenario rejected: {}", a.run_id(), e.what());
       return;
     }
+    if (a.slot_participants().size() != r.scenario->agents.size()) {
+      log().error("run {:016x}: assignment names the participants of {} slots, the scenario has {} agents",
+                  a.run_id(), a.slot_participants().size(), r.scenario->agents.size());
+      r.scenario.reset();
+      return;
+    }
+    r.slot_prefix.assign(a.slot_participants().begin(), a.slot_participants().end());
+    r.world_prefix = dds::PrefixOf(info.publication_handle);
     r.info.scenario = r.scenario->name;
     r.info.seed = a.seed();
     r.info.agents = a.agent_count();
@@ -130,7 +152,18 @@ void MonitorNode::HandleAssigns() {
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
     last_tick_at_ = Clock::now();
-    // Ticks and states may have come before the assignment (other topics).
+    ticked_ = false;
+    // States of this run that came before its assignment.
+    std::deque<HeldState> held;
+    held.swap(held_);
+    for (const auto& h : held) {
+      if (h.state.run_id() == a.run_id()) {
+        OnState(h.state, h.source);
+      } else {
+        held_.push_back(h);
+      }
+    }
+    // Ticks may have come before the assignment too (another topic).
     RecordCompleteSteps(r);
     log().info("run {:016x}: scenario '{}', seed {}, {} agents -> {}", a.run_id(), r.info.scenario, a.seed(),
                a.agent_count(), recorder_->Location(a.run_id()));
@@ -138,18 +171,23 @@ void MonitorNode::HandleAssigns() {
 }
 
 void MonitorNode::HandleTicks() {
-  tick_reader_->TakeAll([&](const wire::Tick& t, const SampleInfo&) {
+  tick_reader_->TakeAll([&](const wire::Tick& t, const SampleInfo& info) {
     if (t.command() == wire::TICK_SHUTDOWN) {
       shutdown_ = true;
       return;
     }
     RunData& r = Data(t.run_id());
     const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
-    if (auto bad = dds::CheckTick(t, t.run_id(), n)) {
-      r.rejects.Count(*bad);
+    const std::string source = dds::PrefixOf(info.publication_handle);
+    std::optional<dds::Reject> bad = dds::CheckTick(t, t.run_id(), n);
+    // A run's ticks come from the world that assigned it.
+    if (!bad && r.scenario && source != r.world_prefix) bad = dds::Reject::kForeignWriter;
+    if (bad) {
+      Reject(r, *bad, source, "tick");
       return;
     }
     last_tick_at_ = Clock::now();
+    ticked_ = true;
     r.steps.AddTick(t.step(), t.active());
     if (t.command() == wire::TICK_END) r.steps.SetEnded();
     RecordCompleteSteps(r);
@@ -157,24 +195,49 @@ void MonitorNode::HandleTicks() {
 }
 
 void MonitorNode::HandleStates() {
-  state_reader_->TakeAll([&](const wire::State& s, const SampleInfo&) {
-    RunData& r = Data(s.run_id());
-    const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
-    // Steps already recorded are stale; nothing runs further than the step limit.
-    const std::uint64_t max_step = r.scenario ? r.scenario->StepCount() : ~0ULL;
-    const std::uint64_t next = r.steps.next_step();
-    // The recorder gets every valid state, also those the separations no
-    // longer need (an agent's last state after it arrived).
-    if (!dds::CheckState(s, s.run_id(), n, {0, max_step})) {
-      recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s));
-    }
-    if (auto bad = dds::CheckState(s, s.run_id(), n, {next, max_step})) {
-      r.rejects.Count(*bad);
-      return;
-    }
-    r.steps.AddState(s.step(), dds::FromWire(s));
-    RecordCompleteSteps(r);
+  state_reader_->TakeAll([&](const wire::State& s, const SampleInfo& info) {
+    OnState(s, dds::PrefixOf(info.publication_handle));
   });
+}
+
+void MonitorNode::OnState(const wire::State& s, const std::string& source) {
+  if (recorded_runs_.count(s.run_id()) != 0) return;  // late: the run's summary is written
+  const auto it = runs_.find(s.run_id());
+  if (it == runs_.end() || !it->second.scenario) {
+    if (held_.size() >= kMaxHeldStates) {
+      stray_rejects_.Count(dds::Reject::kWrongRun, held_.front().source);
+      held_.pop_front();
+    }
+    held_.push_back({s, source});
+    return;
+  }
+  RunData& r = it->second;
+  const std::uint32_t n = static_cast<std::uint32_t>(r.scenario->agents.size());
+  // Nothing runs further than the step limit.
+  const std::uint64_t max_step = r.scenario->StepCount();
+  std::optional<dds::Reject> bad = dds::CheckState(s, s.run_id(), n, {0, max_step});
+  // Slot k's states come only from the participant assigned slot k.
+  if (!bad && source != r.slot_prefix[s.agent_id()]) bad = dds::Reject::kForeignWriter;
+  if (bad) {
+    Reject(r, *bad, source, "state");
+    return;
+  }
+  // The recorder gets every valid state, also those the separations no
+  // longer need (an agent's last state after it arrived; counted as stale).
+  recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s));
+  if (auto late = dds::CheckState(s, s.run_id(), n, {r.steps.next_step(), max_step})) {
+    r.rejects.Count(*late);
+    return;
+  }
+  r.steps.AddState(s.step(), dds::FromWire(s));
+  RecordCompleteSteps(r);
+}
+
+void MonitorNode::Reject(RunData& r, dds::Reject why, const std::string& source, const char* what) {
+  if (r.rejects.Count(why, source)) {
+    log().warn("run {:016x}: rejected a {} sample from {} ({}); further rejects from it are counted, not logged",
+               r.info.run_id, what, source, dds::ToString(why));
+  }
 }
 
 bool MonitorNode::RecordCompleteSteps(RunData& r, bool give_up) {
@@ -191,9 +254,10 @@ bool MonitorNode::RecordCompleteSteps(RunData& r, bool give_up) {
 }
 
 bool MonitorNode::FinishRun(RunData& r, bool give_up) {
-  const bool overdue =
-      give_up || Clock::now() - r.summary_at >
-                     std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.gap_after_s));
+  // Lost samples are repaired within a few heartbeats (more under loss):
+  // the summary waits up to the world timeout for the last steps.
+  const bool overdue = give_up || Clock::now() - r.summary_at > std::chrono::duration_cast<Clock::duration>(
+                                                                    std::chrono::duration<double>(options_.world_timeout_s));
   if (!r.summary_written) {
     r.steps.SetEnded();
     if (!RecordCompleteSteps(r, overdue)) return false;
@@ -224,6 +288,7 @@ void MonitorNode::ServiceRuns() {
     }
     const bool closed = FinishRun(r);
     if (closed && current_run_ == it->first) current_run_.reset();
+    if (closed) recorded_runs_.insert(it->first);
     it = closed ? runs_.erase(it) : std::next(it);
   }
 }
@@ -244,11 +309,16 @@ void MonitorNode::HandleEvents() {
 }
 
 void MonitorNode::HandleOutcomes() {
-  outcome_reader_->TakeAll([&](const wire::Outcome& o, const SampleInfo&) {
+  outcome_reader_->TakeAll([&](const wire::Outcome& o, const SampleInfo& info) {
     RunData& r = Data(o.run_id());
     if (auto bad = dds::CheckOutcome(o)) {
       r.rejects.Count(*bad);
       log().error("run {:016x}: outcome rejected ({})", o.run_id(), dds::ToString(*bad));
+      return;
+    }
+    if (!r.scenario) {  // a run this monitor was never assigned (another run on the domain)
+      stray_rejects_.Count(dds::Reject::kWrongRun, dds::PrefixOf(info.publication_handle));
+      runs_.erase(o.run_id());
       return;
     }
     // Events are reliable and come from the same writer participant, but on
@@ -267,9 +337,9 @@ void MonitorNode::HandleOutcomes() {
 
 std::optional<int> MonitorNode::CheckWorld() {
   if (tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
-  if (current_run_ && Clock::now() - last_tick_at_ > std::chrono::duration<double>(options_.world_timeout_s)) {
-    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", options_.world_timeout_s,
-                *current_run_);
+  const double limit_s = ticked_ ? options_.world_timeout_s : options_.start_timeout_s;
+  if (current_run_ && Clock::now() - last_tick_at_ > std::chrono::duration<double>(limit_s)) {
+    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", limit_s, *current_run_);
     return kExitWorldLost;
   }
   if (world_seen_alive_ && (tick_reader_->matched().count() == 0 || tick_reader_->alive_writers() == 0)) {

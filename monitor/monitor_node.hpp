@@ -8,9 +8,11 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,7 @@ struct MonitorOptions {
   std::string out_dir = "out";
   std::string record_path;       // SQLite run record (--record); empty = files under out_dir
   double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
+  double start_timeout_s = 12.0; // the same before the run's first tick (the world's start phase)
   // A step whose tick or states are still incomplete this long after a later
   // step (or the outcome) came is recorded as a gap, so one lost sample
   // cannot hold back the rest of the run.
@@ -55,6 +58,8 @@ class MonitorNode {
     core::SeparationAssembler steps;  // ticks + states -> separations, gaps
     std::vector<core::Event> events;
     dds::RejectCounter rejects;
+    std::vector<std::string> slot_prefix;  // participant flying each slot (from the assignment)
+    std::string world_prefix;              // participant that assigned the run
     std::optional<RunSummary> summary;  // the outcome came; written once the steps are
     Clock::time_point summary_at;
     bool summary_written = false;
@@ -63,6 +68,11 @@ class MonitorNode {
   void HandleAssigns();
   void HandleTicks();
   void HandleStates();
+  // One state sample sent by participant `source`; held while its run has no
+  // assignment (it may come first), validated once it has one.
+  void OnState(const wire::State& s, const std::string& source);
+  // Counts a rejected sample of `r`; logs it the first time per source.
+  void Reject(RunData& r, dds::Reject why, const std::string& source, const char* what);
   void HandleEvents();
   void HandleOutcomes();
   // Records the separations of every step now complete (gives up blocked
@@ -88,8 +98,18 @@ class MonitorNode {
   std::unique_ptr<dds::OutcomeReader> outcome_reader_;
   std::unique_ptr<dds::JoinWriter> join_writer_;
   std::map<std::uint64_t, RunData> runs_;
+  // States of runs without an assignment (yet), bounded; those never assigned
+  // are rejected as wrong-run when they overflow or at exit (stray_rejects_).
+  struct HeldState {
+    wire::State state;
+    std::string source;
+  };
+  std::deque<HeldState> held_;
+  std::set<std::uint64_t> recorded_runs_;  // runs whose summary is written: late samples dropped
+  dds::RejectCounter stray_rejects_;
   std::optional<std::uint64_t> current_run_;
   Clock::time_point last_tick_at_;
+  bool ticked_ = false;  // a tick of the current run came
   bool world_seen_alive_ = false;
   bool shutdown_ = false;
 };

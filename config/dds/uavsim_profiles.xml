@@ -90,6 +90,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="uavsim.join.reader">
       <topic>
@@ -118,6 +123,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <!-- The reader keeps 16 per agent: a monitor starved of CPU for longer
          than a run (Monte Carlo serves runs back to back) must still see
@@ -237,6 +247,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="uavsim.event.reader">
       <topic>
@@ -258,6 +273,11 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <!-- A lost delivery is repaired after the next periodic heartbeat
+             (default 3 s; sent only while a reader has not acknowledged). -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="uavsim.outcome.reader">
       <topic>
