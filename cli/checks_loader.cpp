@@ -5,9 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "loader/scenario_loader.hpp"
 
@@ -93,8 +91,13 @@ class Reader {
     const char* b = t.data();
     const char* e = b + t.size();
     if (e - b > 1 && *b == '+' && b[1] != '-') ++b;
+    std::string lower;
+    for (const char* p = b; p != e; ++p) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(*p)));
+    // YAML's spellings of NaN and infinity (from_chars knows only "nan" and "inf").
+    if (lower == ".nan" || lower == ".inf" || lower == "-.inf") Fail(f, "must be finite");
     double v = 0.0;
     const auto r = std::from_chars(b, e, v);
+    if (r.ec == std::errc::result_out_of_range) Fail(f, "is out of the range of a double");
     if (r.ec != std::errc() || r.ptr != e) Fail(f, "must be a number");
     if (!std::isfinite(v)) Fail(f, "must be finite");
     return v;
@@ -109,9 +112,13 @@ class Reader {
   std::uint64_t Unsigned(const Field& f) const {
     if (!IsPlain(f.value)) Fail(f, "must be an unsigned integer");
     const std::string& t = f.value.Scalar();
+    const char* b = t.data();
+    const char* e = b + t.size();
+    if (e - b > 1 && *b == '+') ++b;
     std::uint64_t v = 0;
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (r.ec != std::errc() || r.ptr != t.data() + t.size()) Fail(f, "must be an unsigned integer");
+    const auto r = std::from_chars(b, e, v);
+    if (r.ec == std::errc::result_out_of_range) Fail(f, "is out of the range of a 64-bit unsigned integer");
+    if (r.ec != std::errc() || r.ptr != e) Fail(f, "must be an unsigned integer");
     return v;
   }
 
@@ -204,12 +211,6 @@ Checks LoadChecksText(const std::string& text, const std::string& source_name) {
   return c;
 }
 
-Checks LoadChecksFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ConfigError(path + ": cannot open checks file");
-  std::ostringstream text;
-  text << f.rdbuf();
-  return LoadChecksText(text.str(), path);
-}
+Checks LoadChecksFile(const std::string& path) { return LoadChecksText(loader::ReadConfigFile(path), path); }
 
 }  // namespace uavsim::cli

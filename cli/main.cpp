@@ -62,13 +62,18 @@ int ValidateCommand(const std::vector<std::string>& paths) {
 int main(int argc, char** argv) {
   CLI::App app{"uavsim: distributed multi-agent UAV simulator with interval collision avoidance"};
   app.require_subcommand(1);
+  // Misuse (unknown option, missing argument, bad value) prints the error and
+  // the usage of the (sub)command, and exits 2.
+  app.failure_message(CLI::FailureMessage::help);
   app.set_version_flag("--version", std::string(UAVSIM_VERSION) + " (" + UAVSIM_GIT_REVISION + ")");
 
   CLI::App* run = app.add_subcommand("run", "Run one scenario (distributed processes by default)");
   std::string run_path;
   bool in_process = false;
   std::optional<std::uint64_t> seed;
-  run->add_option("scenario", run_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  // No CLI::ExistingFile: the loader reports a missing or unreadable file in
+  // the shape of every other configuration error (file:1:1: ...).
+  run->add_option("scenario", run_path, "Scenario YAML file")->required();
   run->add_flag("--in-process", in_process, "Run every agent in this process (the reference simulator)");
   bool perturb = false;
   run->add_flag("--perturb", perturb,

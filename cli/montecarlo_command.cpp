@@ -188,12 +188,26 @@ int Run(const Options& opt) {
 std::function<int()> AddMonteCarloCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("montecarlo", "Monte-Carlo study: many perturbed runs per scenario and mode");
-  cmd->add_option("scenarios", opt->scenarios, "Scenario YAML files")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--runs", opt->runs, "Runs per scenario and mode")->capture_default_str();
+  cmd->add_option("scenarios", opt->scenarios, "Scenario YAML files")->required();  // the loader checks them
+  // Bad values are usage errors (CLI11 prints the usage, exit 2) before any file is read.
+  cmd->add_option("--runs", opt->runs, "Runs per scenario and mode (1..1000000)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000}))
+      ->capture_default_str();
   cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
-  cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")->capture_default_str();
+  cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const std::vector<std::string> modes = SplitModes(value);
+            if (modes.empty()) return "--modes is empty";
+            for (const std::string& m : modes) {
+              if (!core::PresetConfig(m)) return "unknown mode '" + m + "' (known: off, point, interval-paper, interval)";
+            }
+            return "";
+          },
+          "MODE[,MODE...]"))
+      ->capture_default_str();
   cmd->add_flag("--in-process", opt->in_process, "Run in this process on all cores");
-  cmd->add_option("--jobs", opt->jobs, "Threads (default: all cores)");
+  cmd->add_option("--jobs", opt->jobs, "Threads (default: all cores; at most 256)")->check(CLI::Range(0u, 256u));
   cmd->add_option("--markdown", opt->markdown, "Also write the table to this Markdown file");
   cmd->add_flag("--no-perturb", opt->no_perturb, "Do not perturb the initial states (noise only)");
   return [cmd, opt]() { return *cmd ? Run(*opt) : -1; };

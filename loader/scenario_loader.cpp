@@ -475,24 +475,38 @@ core::Scenario LoadScenarioText(const std::string& text, const std::string& sour
   return s;
 }
 
-core::Scenario LoadScenarioFile(const std::string& path) {
+std::string ReadConfigFile(const std::string& path) {
+  constexpr std::size_t kMaxConfigBytes = std::size_t{64} << 20;
   errno = 0;
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                              &std::fclose);
   const int open_errno = errno;
   if (!file) {
-    throw ConfigError(path + ": cannot open: " + std::generic_category().message(open_errno));
+    throw ConfigError(path + ":1:1: (file): cannot open: " +
+                      std::generic_category().message(open_errno));
   }
   std::string text;
   std::array<char, 1 << 16> buf{};
   std::size_t n = 0;
   errno = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), file.get())) > 0) text.append(buf.data(), n);
+  while ((n = std::fread(buf.data(), 1, buf.size(), file.get())) > 0) {
+    text.append(buf.data(), n);
+    // Bounds the memory a wrong path (say /dev/zero) can take.
+    if (text.size() > kMaxConfigBytes) {
+      throw ConfigError(path + ":1:1: (file): larger than " + std::to_string(kMaxConfigBytes >> 20) +
+                        " MiB, not a configuration file");
+    }
+  }
   const int read_errno = errno;
   if (std::ferror(file.get()) != 0) {
-    throw ConfigError(path + ": cannot read: " + std::generic_category().message(read_errno));
+    throw ConfigError(path + ":1:1: (file): cannot read: " +
+                      std::generic_category().message(read_errno));
   }
-  return LoadScenarioText(text, path);
+  return text;
+}
+
+core::Scenario LoadScenarioFile(const std::string& path) {
+  return LoadScenarioText(ReadConfigFile(path), path);
 }
 
 std::string ScenarioToYaml(const core::Scenario& s) {

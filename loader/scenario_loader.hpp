@@ -19,6 +19,12 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The whole text of a configuration file. A file that cannot be opened or
+// read throws ConfigError "path:1:1: (file): cannot open: reason" (or
+// "cannot read"), so that every configuration error has the same shape; so
+// does a file larger than 64 MiB (no scenario is that large).
+std::string ReadConfigFile(const std::string& path);
+
 // Loads and validates a scenario file. Throws ConfigError.
 core::Scenario LoadScenarioFile(const std::string& path);
 // Same, from text; `source_name` is used in messages in place of a path.

@@ -405,7 +405,7 @@ TEST(ScenarioLoader, MissingFileNamesPathAndReason) {
     LoadScenarioFile(path);
     FAIL() << "loaded a missing file";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot open: No such file or directory");
+    EXPECT_EQ(std::string(e.what()), path + ":1:1: (file): cannot open: No such file or directory");
   }
 }
 
@@ -415,7 +415,7 @@ TEST(ScenarioLoader, UnreadableFileNamesPathAndReason) {
     LoadScenarioFile(path);
     FAIL() << "loaded a directory";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot read: Is a directory");
+    EXPECT_EQ(std::string(e.what()), path + ":1:1: (file): cannot read: Is a directory");
   }
 }
 
