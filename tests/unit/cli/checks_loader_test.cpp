@@ -66,7 +66,7 @@ TEST(ChecksLoader, ErrorsNameFileLineColumnAndKeyPath) {
             "c.yaml:1:1: end_reason: must be one of: all_arrived, time_limit, no_active_agents, aborted (got arrived)");
   EXPECT_EQ(ErrorOf("waypoints_reached_by_s: -1\n"), "c.yaml:1:1: waypoints_reached_by_s: must be > 0 (got -1)");
   EXPECT_EQ(ErrorOf("max_compute_us_per_step: .inf\n"),
-            "c.yaml:1:1: max_compute_us_per_step: must be a number (got .inf)");
+            "c.yaml:1:1: max_compute_us_per_step: must be finite (got .inf)");
   EXPECT_EQ(ErrorOf("max_collided_runs: 1.5\n"),
             "c.yaml:1:1: max_collided_runs: must be an unsigned integer (got 1.5)");
   EXPECT_EQ(ErrorOf("state_hash: a\nstate_hash: b\n"), "c.yaml:2:1: state_hash: duplicate key (got state_hash)");
