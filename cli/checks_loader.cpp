@@ -26,6 +26,14 @@ std::string Where(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
+// One short line of printable text: control bytes (a binary file) become spaces.
+std::string Printable(std::string text) {
+  for (char& c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  return text.size() > 60 ? text.substr(0, 60) + "..." : text;
+}
+
 std::string Describe(const YAML::Node& node) {
   std::string out;
   switch (node.Type()) {
@@ -35,10 +43,7 @@ std::string Describe(const YAML::Node& node) {
     case YAML::NodeType::Map: out = "a mapping"; break;
     case YAML::NodeType::Undefined: out = "nothing"; break;
   }
-  for (char& c : out) {
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  }
-  return out.size() > 60 ? out.substr(0, 60) + "..." : out;
+  return Printable(out);
 }
 
 class Reader {
@@ -184,7 +189,7 @@ Checks LoadChecksText(const std::string& text, const std::string& source_name) {
     }
     root = docs[0];
   } catch (const YAML::Exception& e) {
-    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + e.msg);
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + Printable(e.msg));
   }
   Checks c;
   c.source = source_name;

@@ -82,7 +82,8 @@ std::string Fixed(double v) {
 
 void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
   dds::AddSharedNodeOptions(run_cmd, args.node);
-  run_cmd.add_option("--seed", args.seed, "Run seed (default: the scenario's seed)");
+  run_cmd.add_option("--seed", args.seed, "Run seed (default: the scenario's seed)")
+      ->check(CLI::NonNegativeNumber);  // CLI11 would wrap -3 to 2^64 - 3
   run_cmd.add_option("--domain", args.domain_id, "DDS domain id of the run's processes (default: from the pid, 1..200)")
       ->check(CLI::Range(0, 232));
   run_cmd.add_option("--agents", args.agents, "Agent processes (default: the scenario's agent count)")

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   cli::RunDistributedArgs dds_args;
   cli::AddRunDistributedOptions(*run, dds_args);
 #else
-  run->add_option("--seed", seed, "Run seed (default: the scenario's seed)");
+  run->add_option("--seed", seed, "Run seed (default: the scenario's seed)")->check(CLI::NonNegativeNumber);
 #endif
 
   const std::function<int()> montecarlo = cli::AddMonteCarloCommand(app);

@@ -193,7 +193,9 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
   cmd->add_option("--runs", opt->runs, "Runs per scenario and mode (1..1000000)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000}))
       ->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {

@@ -63,6 +63,12 @@ std::string OneLine(const std::string& text) {
       out += "\\r";
     } else if (ch == '\t') {
       out += "\\t";
+    } else if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) {
+      // Other control bytes (a binary file, a NUL) would garble the terminal.
+      static const char* const kHex = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[static_cast<unsigned char>(ch) >> 4];
+      out += kHex[static_cast<unsigned char>(ch) & 0xf];
     } else {
       out += ch;
     }
@@ -456,7 +462,7 @@ core::Scenario LoadScenarioText(const std::string& text, const std::string& sour
   try {
     docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + e.msg);
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + OneLine(e.msg));
   }
   if (docs.empty()) {
     throw ConfigError(source_name + ":1:1: (document): must be a mapping (got an empty document)");
@@ -469,7 +475,7 @@ core::Scenario LoadScenarioText(const std::string& text, const std::string& sour
   try {
     s = ReadScenario(c, docs[0]);
   } catch (const YAML::Exception& e) {  // not expected: every node is type-checked before use
-    throw ConfigError(Where(source_name, e.mark) + ": (yaml): " + e.msg);
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): " + OneLine(e.msg));
   }
   Validate(c, s);
   return s;

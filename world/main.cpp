@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   app.failure_message(CLI::FailureMessage::help);
   uavsim::dds::AddNodeOptions(app, options.node);
   app.add_option("scenario", scenario_path, "scenario YAML file")->required();  // the loader checks it
-  app.add_option("--seed", seed, "run seed (default: the scenario's seed)");
+  app.add_option("--seed", seed, "run seed (default: the scenario's seed)")->check(CLI::NonNegativeNumber);
   app.add_option("--runs", options.runs, "runs in a row, seeds seed, seed+1, ...")->check(CLI::PositiveNumber);
   app.add_flag("--perturb", options.perturb, "apply the scenario's Monte-Carlo perturbation");
   app.add_option("--agents", agents, "agent processes (default: the scenario's agent count; fewer flies the "

@@ -1,0 +1,1 @@
+state_hash: "c1dd80d1589bfae"

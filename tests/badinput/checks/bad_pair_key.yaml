@@ -1,0 +1,2 @@
+min_clearance_m:
+  A1A2: 3

@@ -1,0 +1,2 @@
+no_collision: true
+no_collision: false

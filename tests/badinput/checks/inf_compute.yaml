@@ -1,0 +1,2 @@
+no_collision: true
+max_compute_us_per_step: .inf

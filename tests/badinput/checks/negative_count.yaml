@@ -1,0 +1,1 @@
+max_collided_runs: -1

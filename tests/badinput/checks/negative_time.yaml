@@ -1,0 +1,1 @@
+waypoints_reached_by_s: -5

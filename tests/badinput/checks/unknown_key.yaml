@@ -1,0 +1,2 @@
+no_collision: true
+min_clearence_m: 2

@@ -1,0 +1,2 @@
+no_collision: true
+min_clearance_m: {A1-A2: 3

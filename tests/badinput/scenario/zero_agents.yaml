@@ -1,0 +1,4 @@
+name: badinput
+dt_s: 0.25
+duration_s: 60
+agents: []
