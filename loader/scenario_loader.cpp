@@ -2,10 +2,14 @@
 
 // yaml-cpp 0.7's node/impl.h trips GCC 12's -Wdangling-pointer (a false
 // positive inside the library's own code); keep our warnings clean of it.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wdangling-pointer"
+#endif
 #include <yaml-cpp/yaml.h>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include <array>
 #include <cctype>

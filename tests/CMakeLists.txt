@@ -34,6 +34,7 @@ target_link_libraries(cli_checks_test PRIVATE uavsim_cli_record uavsim_loader)
 target_compile_definitions(cli_checks_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(integration_record)
 add_subdirectory(badinput)
+add_subdirectory(fuzz)
 
 if(UAVSIM_BUILD_DDS)
   add_subdirectory(integration)
