@@ -27,11 +27,11 @@ std::string Where(const std::string& source, const YAML::Mark& mark) {
 }
 
 // One short line of printable text: control bytes (a binary file) become spaces.
-std::string Printable(std::string text) {
+std::string Printable(std::string text, std::size_t max_chars = 60) {
   for (char& c : text) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
   }
-  return text.size() > 60 ? text.substr(0, 60) + "..." : text;
+  return text.size() > max_chars ? text.substr(0, max_chars) + "..." : text;
 }
 
 std::string Describe(const YAML::Node& node) {
@@ -52,8 +52,8 @@ class Reader {
 
   [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& path, const std::string& what,
                          const std::string& got) const {
-    throw ConfigError(Where(source_, mark) + ": " + (path.empty() ? "(document)" : path) + ": " + what + " (got " +
-                      got + ")");
+    throw ConfigError(Where(source_, mark) + ": " + (path.empty() ? "(document)" : Printable(path, 200)) + ": " +
+                      what + " (got " + Printable(got) + ")");
   }
   [[noreturn]] void Fail(const Field& f, const std::string& what) const { Fail(f.mark, f.path, what, Describe(f.value)); }
 
@@ -171,7 +171,7 @@ void ReadClearance(const Reader& r, const Field& f, Checks& c) {
     if (dash == std::string::npos || dash == 0 || dash + 1 == key.size()) {
       r.Fail(e.mark, e.path, "must be 'default' or a pair of agent names 'A1-A2'", key);
     }
-    c.min_clearance_pairs.push_back({key, r.Number(e), Where(r.source(), e.mark) + ": " + e.path});
+    c.min_clearance_pairs.push_back({key, r.Number(e), Where(r.source(), e.mark) + ": " + Printable(e.path, 200)});
   }
   if (!c.min_clearance_default_m && c.min_clearance_pairs.empty()) r.Fail(f, "must name a pair or 'default'");
 }

@@ -50,15 +50,22 @@ std::string Where(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
-std::string ShownPath(const std::string& path) { return path.empty() ? "(document)" : path; }
+std::string OneLine(const std::string& text, std::size_t max_chars = 60);
+constexpr std::size_t kNoLimit = static_cast<std::size_t>(-1);
+
+std::string ShownPath(const std::string& path) {
+  return path.empty() ? "(document)" : OneLine(path, kNoLimit);
+}
 
 std::string ChildPath(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-// Keeps "(got ...)" on one short line whatever the value holds.
-std::string OneLine(const std::string& text) {
-  constexpr std::size_t kMaxChars = 60;
+// Keeps "(got ...)" on one short line whatever the value holds; with no
+// limit, keeps a key path or a message on one line (a key or an agent name
+// may hold a newline or a NUL).
+std::string OneLine(const std::string& text, std::size_t max_chars) {
+  const std::size_t kMaxChars = max_chars;
   std::string out;
   for (char ch : text) {
     if (ch == '\n') {
@@ -111,8 +118,8 @@ std::string Describe(const YAML::Node& node) { return OneLine(Compact(node)); }
 
 [[noreturn]] void Fail(const Context& c, const YAML::Mark& mark, const std::string& path,
                        const std::string& what, const std::string& got) {
-  throw ConfigError(Where(c.source, mark) + ": " + ShownPath(path) + ": " + what + " (got " +
-                    OneLine(got) + ")");
+  throw ConfigError(Where(c.source, mark) + ": " + ShownPath(path) + ": " + OneLine(what, kNoLimit) +
+                    " (got " + OneLine(got) + ")");
 }
 
 [[noreturn]] void Fail(const Context& c, const Field& f, const std::string& what) {
@@ -155,7 +162,7 @@ class MapReader {
   Field Need(const char* key) const {
     const auto it = entries_.find(key);
     if (it == entries_.end()) {
-      throw ConfigError(Where(c_.source, mark_) + ": " + ChildPath(path_, key) +
+      throw ConfigError(Where(c_.source, mark_) + ": " + ShownPath(ChildPath(path_, key)) +
                         ": missing required key");
     }
     return it->second;
@@ -419,7 +426,7 @@ void Validate(const Context& c, const core::Scenario& s) {
   for (const auto& issue : issues) {
     if (!what.empty()) what += "\n";
     what += Where(c.source, MarkOf(c, issue.key_path)) + ": " + ShownPath(issue.key_path) + ": " +
-            issue.message;
+            OneLine(issue.message, kNoLimit);
   }
   throw ConfigError(what);
 }

@@ -13,6 +13,8 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools libssl-dev openssl
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzz tests (libFuzzer, ASan, UBSan; the main build stays on g++)
+  clang-14 libclang-rt-14-dev
   # integration tests: processes, namespaces
   iproute2 procps python3
   # uavsim report (PNG plots of a run record)

@@ -199,6 +199,9 @@ std::vector<Case> ScenarioCases() {
       {"scenario/waypoint_in_start_sphere.yaml", "8:23: agents[0].waypoints_enu_m[0]: lies inside the start sphere"},
       {"scenario/agents_overlap.yaml", "10:5: agents[1].position_enu_m: starts inside agents[0]"},
       {"scenario/duplicate_names.yaml", "9:5: agents[1].name: duplicate agent name 'A1'"},
+      // Found by fuzz_scenario_loader: a control byte in a key, a newline in a name.
+      {"scenario/control_byte_in_key.yaml", "11:5: agents[1].velocity_e\\nu_-ps: unknown key"},
+      {"scenario/duplicate_names_newline.yaml", "9:5: agents[1].name: duplicate agent name 'A\\nB'"},
       {"scenario/zero_agents.yaml", "4:1: agents: must be a non-empty sequence of agents (got [])"},
       {"scenario/too_many_agents.yaml", "4:1: agents: at most 1000 agents, got 1001"},
       {"scenario/too_many_steps.yaml", "3:1: duration_s: more than 1e8 steps"},

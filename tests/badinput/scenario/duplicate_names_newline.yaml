@@ -1,0 +1,12 @@
+name: badinput
+dt_s: 0.25
+duration_s: 60
+agents:
+  - name: "A\nB"
+    position_enu_m: [0, -100, 0]
+    velocity_enu_mps: [0, 18, 0]
+    waypoints_enu_m: [[0, 100, 0]]
+  - name: "A\nB"
+    position_enu_m: [300, -100, 0]
+    velocity_enu_mps: [0, 18, 0]
+    waypoints_enu_m: [[300, 100, 0]]
