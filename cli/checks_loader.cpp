@@ -179,6 +179,7 @@ void ReadClearance(const Reader& r, const Field& f, Checks& c) {
 }  // namespace
 
 Checks LoadChecksText(const std::string& text, const std::string& source_name) {
+  loader::CheckConfigText(text, source_name);
   const Reader r(source_name);
   YAML::Node root;
   try {

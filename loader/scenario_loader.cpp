@@ -467,7 +467,61 @@ std::string Quoted(const std::string& s) {
 
 }  // namespace
 
+void CheckConfigText(const std::string& text, const std::string& source_name) {
+  int line = 1;
+  int column = 1;
+  const auto fail = [&](const std::string& what, unsigned char byte) {
+    static const char* const kHex = "0123456789abcdef";
+    throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": (text): " +
+                      what + " (got byte 0x" + kHex[byte >> 4] + kHex[byte & 0xf] + ")");
+  };
+  std::size_t i = 0;
+  // A byte order mark is allowed at the start.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;
+  while (i < text.size()) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < 0x80) {
+      if ((b < 0x20 && b != '\t' && b != '\n' && b != '\r') || b == 0x7f) fail("control character", b);
+      ++i;
+      if (b == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+      continue;
+    }
+    // Multi-byte UTF-8: the lead byte gives the length; no overlong forms,
+    // no surrogates, nothing above U+10FFFF.
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if (b >= 0xC2 && b <= 0xDF) {
+      n = 2;
+      cp = b & 0x1F;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      n = 3;
+      cp = b & 0x0F;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      n = 4;
+      cp = b & 0x07;
+    } else {
+      fail("not UTF-8 text", b);
+    }
+    if (i + n > text.size()) fail("not UTF-8 text (truncated sequence)", b);
+    for (std::size_t k = 1; k < n; ++k) {
+      const auto cb = static_cast<unsigned char>(text[i + k]);
+      if ((cb & 0xC0) != 0x80) fail("not UTF-8 text", cb);
+      cp = (cp << 6) | (cb & 0x3F);
+    }
+    const bool overlong = (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000);
+    if (overlong || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) fail("not UTF-8 text", b);
+    i += n;
+    ++column;
+  }
+}
+
 core::Scenario LoadScenarioText(const std::string& text, const std::string& source_name) {
+  CheckConfigText(text, source_name);
   Context c{source_name, {}};
   std::vector<YAML::Node> docs;
   try {

@@ -25,6 +25,12 @@ class ConfigError : public std::runtime_error {
 // does a file larger than 64 MiB (no scenario is that large).
 std::string ReadConfigFile(const std::string& path);
 
+// Throws ConfigError "source:line:column: (text): ..." unless `text` is UTF-8
+// without control characters other than tab, line feed and carriage return
+// (as YAML requires). Run before the YAML parser: yaml-cpp 0.7 can exhaust
+// memory on some malformed byte sequences (found by fuzzing).
+void CheckConfigText(const std::string& text, const std::string& source_name);
+
 // Loads and validates a scenario file. Throws ConfigError.
 core::Scenario LoadScenarioFile(const std::string& path);
 // Same, from text; `source_name` is used in messages in place of a path.

@@ -175,7 +175,7 @@ std::vector<Case> ScenarioCases() {
   return {
       {"scenario/yaml_syntax.yaml", "7:21: (yaml): syntax error: end of sequence flow not found"},
       {"scenario/yaml_bad_indent.yaml", "2:7: (yaml): syntax error: illegal map value"},
-      {"scenario/binary.yaml", "1:10: (yaml): syntax error: unknown escape character: \\x00"},
+      {"scenario/binary.yaml", "1:1: (text): control character (got byte 0x7f)"},
       {"scenario/empty_file.yaml", "1:1: (document): must be a mapping (got an empty document)"},
       {"scenario/root_sequence.yaml", "1:1: (document): must be a mapping"},
       {"scenario/two_documents.yaml", "14:1: (document): must be a single YAML document (got 2 documents)"},
@@ -199,8 +199,10 @@ std::vector<Case> ScenarioCases() {
       {"scenario/waypoint_in_start_sphere.yaml", "8:23: agents[0].waypoints_enu_m[0]: lies inside the start sphere"},
       {"scenario/agents_overlap.yaml", "10:5: agents[1].position_enu_m: starts inside agents[0]"},
       {"scenario/duplicate_names.yaml", "9:5: agents[1].name: duplicate agent name 'A1'"},
-      // Found by fuzz_scenario_loader: a control byte in a key, a newline in a name.
-      {"scenario/control_byte_in_key.yaml", "11:5: agents[1].velocity_e\\nu_-ps: unknown key"},
+      // Found by fuzz_scenario_loader: a NUL in a key, a newline in a name, and
+      // bytes that are not UTF-8 on which yaml-cpp 0.7 allocates without end.
+      {"scenario/control_byte_in_key.yaml", "11:15: (text): control character (got byte 0x00)"},
+      {"scenario/invalid_utf8_yaml_cpp_hang.yaml", "4:26: (text): not UTF-8 text (got byte 0x8b)"},
       {"scenario/duplicate_names_newline.yaml", "9:5: agents[1].name: duplicate agent name 'A\\nB'"},
       {"scenario/zero_agents.yaml", "4:1: agents: must be a non-empty sequence of agents (got [])"},
       {"scenario/too_many_agents.yaml", "4:1: agents: at most 1000 agents, got 1001"},
