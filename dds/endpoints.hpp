@@ -21,6 +21,7 @@
 #include "dds/participant.hpp"
 #include "dds/profiles.hpp"
 #include "dds/qos_log.hpp"
+#include "dds/safe_type.hpp"
 #include "dds/wakeup.hpp"
 
 namespace uavsim::dds {
@@ -56,7 +57,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
   Writer(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr)
       : participant_(participant), topic_(topic), wakeup_(wakeup) {
     using namespace eprosima::fastdds::dds;
-    Topic* t = participant.GetTopic(topic, TypeSupport(new PubSubType()));
+    Topic* t = participant.GetTopic(topic, TypeSupport(new SafePubSubType<PubSubType>()));
     DataWriterQos qos;
     CheckRc(participant.publisher()->get_datawriter_qos_from_profile(WriterProfile(topic), qos),
             "get_datawriter_qos_from_profile(" + WriterProfile(topic) + ")");
@@ -107,7 +108,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   Reader(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr)
       : participant_(participant), topic_(topic), wakeup_(wakeup) {
     using namespace eprosima::fastdds::dds;
-    Topic* t = participant.GetTopic(topic, TypeSupport(new PubSubType()));
+    Topic* t = participant.GetTopic(topic, TypeSupport(new SafePubSubType<PubSubType>()));
     DataReaderQos qos;
     CheckRc(participant.subscriber()->get_datareader_qos_from_profile(ReaderProfile(topic), qos),
             "get_datareader_qos_from_profile(" + ReaderProfile(topic) + ")");

@@ -518,6 +518,28 @@ void CheckConfigText(const std::string& text, const std::string& source_name) {
     i += n;
     ++column;
   }
+  // yaml-cpp 0.7 loops without end, allocating, when the first token of a
+  // document is ',' (found by fuzzing): refuse it here, as a syntax error.
+  line = 1;
+  bool document_start = true;
+  for (std::size_t start = 0; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t first = text.find_first_not_of(" \t\r", start);
+    std::size_t token = first;
+    if (first < end && (text.compare(first, 3, "---") == 0 || text.compare(first, 3, "...") == 0)) {
+      document_start = true;
+      token = text.find_first_not_of(" \t\r", first + 3);
+    }
+    if (document_start && token < end && text[token] != '#' && text[token] != '%') {
+      if (text[token] == ',') {
+        throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(token - start + 1) +
+                          ": (yaml): syntax error: ',' outside a flow collection");
+      }
+      document_start = false;
+    }
+    start = end + 1;
+  }
 }
 
 core::Scenario LoadScenarioText(const std::string& text, const std::string& source_name) {

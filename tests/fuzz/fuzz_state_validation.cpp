@@ -26,6 +26,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "dds/conversions.hpp"
+#include "dds/safe_type.hpp"
 #include "dds/validation.hpp"
 #include "loader/scenario_loader.hpp"
 #include "uavsimPubSubTypes.h"
@@ -47,7 +48,7 @@ bool Deserialize(const std::uint8_t* data, std::size_t size, T& out) {
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
-  PubSub type;
+  dds::SafePubSubType<PubSub> type;  // what dds/endpoints.hpp registers
   return type.deserialize(&payload, &out);
 }
 
