@@ -17,6 +17,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <initializer_list>
 #include <map>
 #include <memory>
@@ -518,25 +519,63 @@ void CheckConfigText(const std::string& text, const std::string& source_name) {
     i += n;
     ++column;
   }
-  // yaml-cpp 0.7 loops without end, allocating, when the first token of a
-  // document is ',' (found by fuzzing): refuse it here, as a syntax error.
+  // yaml-cpp 0.7 loops without end, allocating, on a line whose first token
+  // is ',' outside a flow collection (found by fuzzing: e.g. " a: 1\n,").
+  // Refuse it here as a syntax error. A light scan: flow depth, quoted
+  // scalars and block scalars (| and >) are followed; comments skipped.
+  int depth = 0;             // [ { nesting
+  char quote = 0;            // open ' or " spanning lines
+  int block_indent = -1;     // inside a block scalar: indentation of its parent line
   line = 1;
-  bool document_start = true;
   for (std::size_t start = 0; start < text.size(); ++line) {
     std::size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
     const std::size_t first = text.find_first_not_of(" \t\r", start);
-    std::size_t token = first;
-    if (first < end && (text.compare(first, 3, "---") == 0 || text.compare(first, 3, "...") == 0)) {
-      document_start = true;
-      token = text.find_first_not_of(" \t\r", first + 3);
-    }
-    if (document_start && token < end && text[token] != '#' && text[token] != '%') {
-      if (text[token] == ',') {
-        throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(token - start + 1) +
-                          ": (yaml): syntax error: ',' outside a flow collection");
+    const int indent = static_cast<int>((first < end ? first : end) - start);
+    if (block_indent >= 0) {
+      if (first >= end || indent > block_indent) {
+        start = end + 1;
+        continue;
       }
-      document_start = false;
+      block_indent = -1;
+    }
+    if (quote == 0 && depth == 0 && first < end && text[first] == ',') {
+      throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(indent + 1) +
+                        ": (yaml): syntax error: ',' outside a flow collection");
+    }
+    std::size_t last = std::string::npos;  // last significant character of the line
+    for (std::size_t k = start; k < end; ++k) {
+      const char ch = text[k];
+      if (quote != 0) {
+        if (quote == '"' && ch == '\\') {
+          ++k;
+        } else if (ch == quote) {
+          if (quote == '\'' && k + 1 < end && text[k + 1] == '\'') {
+            ++k;
+          } else {
+            quote = 0;
+          }
+        }
+        last = k;
+        continue;
+      }
+      if (ch == '#' && (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) break;
+      if ((ch == '"' || ch == '\'') && (k == start || std::strchr(" \t[{,:-?", text[k - 1]) != nullptr)) {
+        quote = ch;
+      } else if (ch == '[' || ch == '{') {
+        ++depth;
+      } else if ((ch == ']' || ch == '}') && depth > 0) {
+        --depth;
+      }
+      if (ch != ' ' && ch != '\t' && ch != '\r') last = k;
+    }
+    if (quote == 0 && depth == 0 && last != std::string::npos) {
+      // "key: |", "- >-", "|2": a block scalar follows.
+      std::size_t k = last;
+      while (k > start && (std::isdigit(static_cast<unsigned char>(text[k])) || text[k] == '-' || text[k] == '+')) --k;
+      if ((text[k] == '|' || text[k] == '>') && (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) {
+        block_indent = indent;
+      }
     }
     start = end + 1;
   }

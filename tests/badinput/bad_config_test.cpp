@@ -203,6 +203,7 @@ std::vector<Case> ScenarioCases() {
       // bytes that are not UTF-8 on which yaml-cpp 0.7 allocates without end.
       {"scenario/control_byte_in_key.yaml", "11:15: (text): control character (got byte 0x00)"},
       {"scenario/invalid_utf8_yaml_cpp_hang.yaml", "4:26: (text): not UTF-8 text (got byte 0x8b)"},
+      {"scenario/leading_comma.yaml", "2:2: (yaml): syntax error: ',' outside a flow collection"},
       {"scenario/duplicate_names_newline.yaml", "9:5: agents[1].name: duplicate agent name 'A\\nB'"},
       {"scenario/zero_agents.yaml", "4:1: agents: must be a non-empty sequence of agents (got [])"},
       {"scenario/too_many_agents.yaml", "4:1: agents: at most 1000 agents, got 1001"},
