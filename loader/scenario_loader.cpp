@@ -560,6 +560,22 @@ void CheckConfigText(const std::string& text, const std::string& source_name) {
         continue;
       }
       if (ch == '#' && (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) break;
+      // A tag, anchor or alias followed by ',' ("!x ,", "&a ,") loops the same way.
+      // Only where a node starts: first on the line or after ':', '-' or '?'
+      // (not inside a plain scalar such as "see *note*, ok").
+      const std::size_t before = k == start ? std::string::npos : text.find_last_not_of(" \t", k - 1);
+      const bool node_start = before == std::string::npos || before < start ||
+                              std::strchr(":-?", text[before]) != nullptr;
+      if (depth == 0 && (ch == '!' || ch == '&' || ch == '*') && node_start &&
+          (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) {
+        std::size_t t = k + 1;
+        while (t < end && text[t] != ' ' && text[t] != '\t' && text[t] != ',') ++t;
+        while (t < end && (text[t] == ' ' || text[t] == '\t')) ++t;
+        if (t < end && text[t] == ',') {
+          throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(t - start + 1) +
+                            ": (yaml): syntax error: ',' outside a flow collection");
+        }
+      }
       if ((ch == '"' || ch == '\'') && (k == start || std::strchr(" \t[{,:-?", text[k - 1]) != nullptr)) {
         quote = ch;
       } else if (ch == '[' || ch == '{') {
