@@ -560,6 +560,21 @@ void CheckConfigText(const std::string& text, const std::string& source_name) {
         continue;
       }
       if (ch == '#' && (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) break;
+      // Outside a flow collection a ',' is only ever part of a plain scalar
+      // ("a, b"); a plain scalar cannot start with one. So a ',' right after
+      // the line's indentation, a closing bracket or quote, or an indicator
+      // ("- ", ": ", "? ") is a syntax error, and the one yaml-cpp loops on.
+      if (depth == 0 && ch == ',') {
+        const std::size_t prev = k == start ? std::string::npos : text.find_last_not_of(" \t\r", k - 1);
+        const bool none = prev == std::string::npos || prev < start;
+        const bool closer = !none && std::strchr("]}\"'", text[prev]) != nullptr;
+        const bool indicator = !none && std::strchr(":-?", text[prev]) != nullptr && prev + 1 < k &&
+                               (text[prev + 1] == ' ' || text[prev + 1] == '\t');
+        if (none || closer || indicator) {
+          throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(k - start + 1) +
+                            ": (yaml): syntax error: ',' outside a flow collection");
+        }
+      }
       // A tag, anchor or alias followed by ',' ("!x ,", "&a ,") loops the same way.
       // Only where a node starts: first on the line or after ':', '-' or '?'
       // (not inside a plain scalar such as "see *note*, ok").
