@@ -182,13 +182,14 @@ Checks LoadChecksText(const std::string& text, const std::string& source_name) {
   loader::CheckConfigText(text, source_name);
   const Reader r(source_name);
   YAML::Node root;
+  // Not YAML::LoadAll: it can loop without end on a stray token (yaml-cpp 0.7).
+  const loader::YamlDocuments docs = loader::CountYamlDocuments(text, source_name);
+  if (docs.count != 1) {
+    throw ConfigError(source_name + ":1:1: (document): must be one YAML document (got " +
+                      (docs.count == 0 ? std::string("0") : std::string("more than one")) + ")");
+  }
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() != 1) {
-      throw ConfigError(source_name + ":1:1: (document): must be one YAML document (got " +
-                        std::to_string(docs.size()) + ")");
-    }
-    root = docs[0];
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + Printable(e.msg));
   }

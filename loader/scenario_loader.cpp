@@ -6,6 +6,7 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wdangling-pointer"
 #endif
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -22,6 +23,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -612,25 +614,63 @@ void CheckConfigText(const std::string& text, const std::string& source_name) {
   }
 }
 
-core::Scenario LoadScenarioText(const std::string& text, const std::string& source_name) {
-  CheckConfigText(text, source_name);
-  Context c{source_name, {}};
-  std::vector<YAML::Node> docs;
+namespace {
+
+// Notes where each document starts; builds nothing.
+class DocumentMarks : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
+YamlDocuments CountYamlDocuments(const std::string& text, const std::string& source_name) {
+  YamlDocuments d;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentMarks marks;
+    while (d.count < 2 && parser.HandleNextDocument(marks)) ++d.count;
+    if (d.count == 2 && marks.starts.size() >= 2) {
+      d.second_line = marks.starts[1].line + 1;
+      d.second_column = marks.starts[1].column + 1;
+    }
   } catch (const YAML::Exception& e) {
     throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + OneLine(e.msg));
   }
-  if (docs.empty()) {
+  return d;
+}
+
+core::Scenario LoadScenarioText(const std::string& text, const std::string& source_name) {
+  CheckConfigText(text, source_name);
+  Context c{source_name, {}};
+  const YamlDocuments docs = CountYamlDocuments(text, source_name);
+  if (docs.count == 0) {
     throw ConfigError(source_name + ":1:1: (document): must be a mapping (got an empty document)");
   }
-  if (docs.size() > 1) {
-    Fail(c, docs[1].Mark(), "", "must be a single YAML document",
-         std::to_string(docs.size()) + " documents");
+  if (docs.count > 1) {
+    throw ConfigError(source_name + ":" + std::to_string(docs.second_line) + ":" +
+                      std::to_string(docs.second_column) +
+                      ": (document): must be a single YAML document (got more than one)");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + OneLine(e.msg));
   }
   core::Scenario s;
   try {
-    s = ReadScenario(c, docs[0]);
+    s = ReadScenario(c, root);
   } catch (const YAML::Exception& e) {  // not expected: every node is type-checked before use
     throw ConfigError(Where(source_name, e.mark) + ": (yaml): " + OneLine(e.msg));
   }

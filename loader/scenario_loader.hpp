@@ -31,6 +31,18 @@ std::string ReadConfigFile(const std::string& path);
 // memory on some malformed byte sequences (found by fuzzing).
 void CheckConfigText(const std::string& text, const std::string& source_name);
 
+// How many YAML documents `text` holds: 0, 1 or 2 (two or more), and where
+// the second starts (1-based). Reads at most two documents: yaml-cpp 0.7's
+// LoadAll can loop without end, allocating, on a stray token (a ',' where a
+// node starts, found by fuzzing), so the loaders never call it. Throws
+// ConfigError "source:line:column: (yaml): syntax error: ..." on bad YAML.
+struct YamlDocuments {
+  int count = 0;
+  int second_line = 0;
+  int second_column = 0;
+};
+YamlDocuments CountYamlDocuments(const std::string& text, const std::string& source_name);
+
 // Loads and validates a scenario file. Throws ConfigError.
 core::Scenario LoadScenarioFile(const std::string& path);
 // Same, from text; `source_name` is used in messages in place of a path.

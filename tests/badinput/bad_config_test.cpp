@@ -178,7 +178,7 @@ std::vector<Case> ScenarioCases() {
       {"scenario/binary.yaml", "1:1: (text): control character (got byte 0x7f)"},
       {"scenario/empty_file.yaml", "1:1: (document): must be a mapping (got an empty document)"},
       {"scenario/root_sequence.yaml", "1:1: (document): must be a mapping"},
-      {"scenario/two_documents.yaml", "14:1: (document): must be a single YAML document (got 2 documents)"},
+      {"scenario/two_documents.yaml", "13:1: (document): must be a single YAML document (got more than one)"},
       {"scenario/unknown_key.yaml", "4:1: speed: unknown key, expected one of: name, description,"},
       {"scenario/unknown_agent_key.yaml", "9:5: agents[0].colour: unknown key, expected one of: name,"},
       {"scenario/duplicate_key.yaml", "3:1: dt_s: duplicate key"},

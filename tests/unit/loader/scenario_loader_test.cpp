@@ -292,7 +292,7 @@ std::vector<BadCase> BadCases() {
       {"BadIndentation", "name: t\n  dt_s: 3\n", "t.yaml:2:7: (yaml): syntax error: "},
       {"EmptyDocument", "# nothing\n", "t.yaml:1:1: (document): "},
       {"RootNotMapping", "- a\n- b\n", "t.yaml:1:1: (document): must be a mapping"},
-      {"TwoDocuments", Header("") + "---\nname: u\n", "t.yaml:8:1: (document): "},
+      {"TwoDocuments", Header("") + "---\nname: u\n", "t.yaml:7:1: (document): "},
       {"UnknownTopLevelKey", Header("speed: 3\n"), "t.yaml:2:1: speed: unknown key"},
       {"UnknownNestedKey", Header("algorithm:\n  sensor:\n    rang_m: 100\n"),
        "t.yaml:4:5: algorithm.sensor.rang_m: unknown key"},
