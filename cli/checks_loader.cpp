@@ -5,9 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "loader/scenario_loader.hpp"
 
@@ -28,6 +26,14 @@ std::string Where(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
+// One short line of printable text: control bytes (a binary file) become spaces.
+std::string Printable(std::string text, std::size_t max_chars = 60) {
+  for (char& c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  return text.size() > max_chars ? text.substr(0, max_chars) + "..." : text;
+}
+
 std::string Describe(const YAML::Node& node) {
   std::string out;
   switch (node.Type()) {
@@ -37,10 +43,7 @@ std::string Describe(const YAML::Node& node) {
     case YAML::NodeType::Map: out = "a mapping"; break;
     case YAML::NodeType::Undefined: out = "nothing"; break;
   }
-  for (char& c : out) {
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  }
-  return out.size() > 60 ? out.substr(0, 60) + "..." : out;
+  return Printable(out);
 }
 
 class Reader {
@@ -49,8 +52,8 @@ class Reader {
 
   [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& path, const std::string& what,
                          const std::string& got) const {
-    throw ConfigError(Where(source_, mark) + ": " + (path.empty() ? "(document)" : path) + ": " + what + " (got " +
-                      got + ")");
+    throw ConfigError(Where(source_, mark) + ": " + (path.empty() ? "(document)" : Printable(path, 200)) + ": " +
+                      what + " (got " + Printable(got) + ")");
   }
   [[noreturn]] void Fail(const Field& f, const std::string& what) const { Fail(f.mark, f.path, what, Describe(f.value)); }
 
@@ -93,8 +96,13 @@ class Reader {
     const char* b = t.data();
     const char* e = b + t.size();
     if (e - b > 1 && *b == '+' && b[1] != '-') ++b;
+    std::string lower;
+    for (const char* p = b; p != e; ++p) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(*p)));
+    // YAML's spellings of NaN and infinity (from_chars knows only "nan" and "inf").
+    if (lower == ".nan" || lower == ".inf" || lower == "-.inf") Fail(f, "must be finite");
     double v = 0.0;
     const auto r = std::from_chars(b, e, v);
+    if (r.ec == std::errc::result_out_of_range) Fail(f, "is out of the range of a double");
     if (r.ec != std::errc() || r.ptr != e) Fail(f, "must be a number");
     if (!std::isfinite(v)) Fail(f, "must be finite");
     return v;
@@ -109,9 +117,13 @@ class Reader {
   std::uint64_t Unsigned(const Field& f) const {
     if (!IsPlain(f.value)) Fail(f, "must be an unsigned integer");
     const std::string& t = f.value.Scalar();
+    const char* b = t.data();
+    const char* e = b + t.size();
+    if (e - b > 1 && *b == '+') ++b;
     std::uint64_t v = 0;
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (r.ec != std::errc() || r.ptr != t.data() + t.size()) Fail(f, "must be an unsigned integer");
+    const auto r = std::from_chars(b, e, v);
+    if (r.ec == std::errc::result_out_of_range) Fail(f, "is out of the range of a 64-bit unsigned integer");
+    if (r.ec != std::errc() || r.ptr != e) Fail(f, "must be an unsigned integer");
     return v;
   }
 
@@ -159,7 +171,7 @@ void ReadClearance(const Reader& r, const Field& f, Checks& c) {
     if (dash == std::string::npos || dash == 0 || dash + 1 == key.size()) {
       r.Fail(e.mark, e.path, "must be 'default' or a pair of agent names 'A1-A2'", key);
     }
-    c.min_clearance_pairs.push_back({key, r.Number(e), Where(r.source(), e.mark) + ": " + e.path});
+    c.min_clearance_pairs.push_back({key, r.Number(e), Where(r.source(), e.mark) + ": " + Printable(e.path, 200)});
   }
   if (!c.min_clearance_default_m && c.min_clearance_pairs.empty()) r.Fail(f, "must name a pair or 'default'");
 }
@@ -167,17 +179,19 @@ void ReadClearance(const Reader& r, const Field& f, Checks& c) {
 }  // namespace
 
 Checks LoadChecksText(const std::string& text, const std::string& source_name) {
+  loader::CheckConfigText(text, source_name);
   const Reader r(source_name);
   YAML::Node root;
+  // Not YAML::LoadAll: it can loop without end on a stray token (yaml-cpp 0.7).
+  const loader::YamlDocuments docs = loader::CountYamlDocuments(text, source_name);
+  if (docs.count != 1) {
+    throw ConfigError(source_name + ":1:1: (document): must be one YAML document (got " +
+                      (docs.count == 0 ? std::string("0") : std::string("more than one")) + ")");
+  }
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() != 1) {
-      throw ConfigError(source_name + ":1:1: (document): must be one YAML document (got " +
-                        std::to_string(docs.size()) + ")");
-    }
-    root = docs[0];
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + e.msg);
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + Printable(e.msg));
   }
   Checks c;
   c.source = source_name;
@@ -204,12 +218,6 @@ Checks LoadChecksText(const std::string& text, const std::string& source_name) {
   return c;
 }
 
-Checks LoadChecksFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ConfigError(path + ": cannot open checks file");
-  std::ostringstream text;
-  text << f.rdbuf();
-  return LoadChecksText(text.str(), path);
-}
+Checks LoadChecksFile(const std::string& path) { return LoadChecksText(loader::ReadConfigFile(path), path); }
 
 }  // namespace uavsim::cli

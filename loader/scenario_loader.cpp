@@ -2,10 +2,15 @@
 
 // yaml-cpp 0.7's node/impl.h trips GCC 12's -Wdangling-pointer (a false
 // positive inside the library's own code); keep our warnings clean of it.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wdangling-pointer"
+#endif
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include <array>
 #include <cctype>
@@ -13,10 +18,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -46,15 +53,22 @@ std::string Where(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
-std::string ShownPath(const std::string& path) { return path.empty() ? "(document)" : path; }
+std::string OneLine(const std::string& text, std::size_t max_chars = 60);
+constexpr std::size_t kNoLimit = static_cast<std::size_t>(-1);
+
+std::string ShownPath(const std::string& path) {
+  return path.empty() ? "(document)" : OneLine(path, kNoLimit);
+}
 
 std::string ChildPath(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-// Keeps "(got ...)" on one short line whatever the value holds.
-std::string OneLine(const std::string& text) {
-  constexpr std::size_t kMaxChars = 60;
+// Keeps "(got ...)" on one short line whatever the value holds; with no
+// limit, keeps a key path or a message on one line (a key or an agent name
+// may hold a newline or a NUL).
+std::string OneLine(const std::string& text, std::size_t max_chars) {
+  const std::size_t kMaxChars = max_chars;
   std::string out;
   for (char ch : text) {
     if (ch == '\n') {
@@ -63,6 +77,12 @@ std::string OneLine(const std::string& text) {
       out += "\\r";
     } else if (ch == '\t') {
       out += "\\t";
+    } else if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) {
+      // Other control bytes (a binary file, a NUL) would garble the terminal.
+      static const char* const kHex = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[static_cast<unsigned char>(ch) >> 4];
+      out += kHex[static_cast<unsigned char>(ch) & 0xf];
     } else {
       out += ch;
     }
@@ -101,8 +121,8 @@ std::string Describe(const YAML::Node& node) { return OneLine(Compact(node)); }
 
 [[noreturn]] void Fail(const Context& c, const YAML::Mark& mark, const std::string& path,
                        const std::string& what, const std::string& got) {
-  throw ConfigError(Where(c.source, mark) + ": " + ShownPath(path) + ": " + what + " (got " +
-                    OneLine(got) + ")");
+  throw ConfigError(Where(c.source, mark) + ": " + ShownPath(path) + ": " + OneLine(what, kNoLimit) +
+                    " (got " + OneLine(got) + ")");
 }
 
 [[noreturn]] void Fail(const Context& c, const Field& f, const std::string& what) {
@@ -145,7 +165,7 @@ class MapReader {
   Field Need(const char* key) const {
     const auto it = entries_.find(key);
     if (it == entries_.end()) {
-      throw ConfigError(Where(c_.source, mark_) + ": " + ChildPath(path_, key) +
+      throw ConfigError(Where(c_.source, mark_) + ": " + ShownPath(ChildPath(path_, key)) +
                         ": missing required key");
     }
     return it->second;
@@ -409,7 +429,7 @@ void Validate(const Context& c, const core::Scenario& s) {
   for (const auto& issue : issues) {
     if (!what.empty()) what += "\n";
     what += Where(c.source, MarkOf(c, issue.key_path)) + ": " + ShownPath(issue.key_path) + ": " +
-            issue.message;
+            OneLine(issue.message, kNoLimit);
   }
   throw ConfigError(what);
 }
@@ -450,49 +470,246 @@ std::string Quoted(const std::string& s) {
 
 }  // namespace
 
-core::Scenario LoadScenarioText(const std::string& text, const std::string& source_name) {
-  Context c{source_name, {}};
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + e.msg);
+void CheckConfigText(const std::string& text, const std::string& source_name) {
+  int line = 1;
+  int column = 1;
+  const auto fail = [&](const std::string& what, unsigned char byte) {
+    static const char* const kHex = "0123456789abcdef";
+    throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": (text): " +
+                      what + " (got byte 0x" + kHex[byte >> 4] + kHex[byte & 0xf] + ")");
+  };
+  std::size_t i = 0;
+  // A byte order mark is allowed at the start.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;
+  while (i < text.size()) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < 0x80) {
+      if ((b < 0x20 && b != '\t' && b != '\n' && b != '\r') || b == 0x7f) fail("control character", b);
+      ++i;
+      if (b == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+      continue;
+    }
+    // Multi-byte UTF-8: the lead byte gives the length; no overlong forms,
+    // no surrogates, nothing above U+10FFFF.
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if (b >= 0xC2 && b <= 0xDF) {
+      n = 2;
+      cp = b & 0x1F;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      n = 3;
+      cp = b & 0x0F;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      n = 4;
+      cp = b & 0x07;
+    } else {
+      fail("not UTF-8 text", b);
+    }
+    if (i + n > text.size()) fail("not UTF-8 text (truncated sequence)", b);
+    for (std::size_t k = 1; k < n; ++k) {
+      const auto cb = static_cast<unsigned char>(text[i + k]);
+      if ((cb & 0xC0) != 0x80) fail("not UTF-8 text", cb);
+      cp = (cp << 6) | (cb & 0x3F);
+    }
+    const bool overlong = (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000);
+    if (overlong || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) fail("not UTF-8 text", b);
+    i += n;
+    ++column;
   }
-  if (docs.empty()) {
+  // yaml-cpp 0.7 loops without end, allocating, on a line whose first token
+  // is ',' outside a flow collection (found by fuzzing: e.g. " a: 1\n,").
+  // Refuse it here as a syntax error. A light scan: flow depth, quoted
+  // scalars and block scalars (| and >) are followed; comments skipped.
+  int depth = 0;             // [ { nesting
+  char quote = 0;            // open ' or " spanning lines
+  int block_indent = -1;     // inside a block scalar: indentation of its parent line
+  line = 1;
+  for (std::size_t start = 0; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t first = text.find_first_not_of(" \t\r", start);
+    const int indent = static_cast<int>((first < end ? first : end) - start);
+    if (block_indent >= 0) {
+      if (first >= end || indent > block_indent) {
+        start = end + 1;
+        continue;
+      }
+      block_indent = -1;
+    }
+    if (quote == 0 && depth == 0 && first < end && text[first] == ',') {
+      throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(indent + 1) +
+                        ": (yaml): syntax error: ',' outside a flow collection");
+    }
+    std::size_t last = std::string::npos;  // last significant character of the line
+    for (std::size_t k = start; k < end; ++k) {
+      const char ch = text[k];
+      if (quote != 0) {
+        if (quote == '"' && ch == '\\') {
+          ++k;
+        } else if (ch == quote) {
+          if (quote == '\'' && k + 1 < end && text[k + 1] == '\'') {
+            ++k;
+          } else {
+            quote = 0;
+          }
+        }
+        last = k;
+        continue;
+      }
+      if (ch == '#' && (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) break;
+      // Outside a flow collection a ',' is only ever part of a plain scalar
+      // ("a, b"); a plain scalar cannot start with one. So a ',' right after
+      // the line's indentation, a closing bracket or quote, or an indicator
+      // ("- ", ": ", "? ") is a syntax error, and the one yaml-cpp loops on.
+      if (depth == 0 && ch == ',') {
+        const std::size_t prev = k == start ? std::string::npos : text.find_last_not_of(" \t\r", k - 1);
+        const bool none = prev == std::string::npos || prev < start;
+        const bool closer = !none && std::strchr("]}\"'", text[prev]) != nullptr;
+        const bool indicator = !none && std::strchr(":-?", text[prev]) != nullptr && prev + 1 < k &&
+                               (text[prev + 1] == ' ' || text[prev + 1] == '\t');
+        if (none || closer || indicator) {
+          throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(k - start + 1) +
+                            ": (yaml): syntax error: ',' outside a flow collection");
+        }
+      }
+      // A tag, anchor or alias followed by ',' ("!x ,", "&a ,") loops the same way.
+      // Only where a node starts: first on the line or after ':', '-' or '?'
+      // (not inside a plain scalar such as "see *note*, ok").
+      const std::size_t before = k == start ? std::string::npos : text.find_last_not_of(" \t", k - 1);
+      const bool node_start = before == std::string::npos || before < start ||
+                              std::strchr(":-?", text[before]) != nullptr;
+      if (depth == 0 && (ch == '!' || ch == '&' || ch == '*') && node_start &&
+          (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) {
+        std::size_t t = k + 1;
+        while (t < end && text[t] != ' ' && text[t] != '\t' && text[t] != ',') ++t;
+        while (t < end && (text[t] == ' ' || text[t] == '\t')) ++t;
+        if (t < end && text[t] == ',') {
+          throw ConfigError(source_name + ":" + std::to_string(line) + ":" + std::to_string(t - start + 1) +
+                            ": (yaml): syntax error: ',' outside a flow collection");
+        }
+      }
+      if ((ch == '"' || ch == '\'') && (k == start || std::strchr(" \t[{,:-?", text[k - 1]) != nullptr)) {
+        quote = ch;
+      } else if (ch == '[' || ch == '{') {
+        ++depth;
+      } else if ((ch == ']' || ch == '}') && depth > 0) {
+        --depth;
+      }
+      if (ch != ' ' && ch != '\t' && ch != '\r') last = k;
+    }
+    if (quote == 0 && depth == 0 && last != std::string::npos) {
+      // "key: |", "- >-", "|2": a block scalar follows.
+      std::size_t k = last;
+      while (k > start && (std::isdigit(static_cast<unsigned char>(text[k])) || text[k] == '-' || text[k] == '+')) --k;
+      if ((text[k] == '|' || text[k] == '>') && (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) {
+        block_indent = indent;
+      }
+    }
+    start = end + 1;
+  }
+}
+
+namespace {
+
+// Notes where each document starts; builds nothing.
+class DocumentMarks : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
+YamlDocuments CountYamlDocuments(const std::string& text, const std::string& source_name) {
+  YamlDocuments d;
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentMarks marks;
+    while (d.count < 2 && parser.HandleNextDocument(marks)) ++d.count;
+    if (d.count == 2 && marks.starts.size() >= 2) {
+      d.second_line = marks.starts[1].line + 1;
+      d.second_column = marks.starts[1].column + 1;
+    }
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + OneLine(e.msg));
+  }
+  return d;
+}
+
+core::Scenario LoadScenarioText(const std::string& text, const std::string& source_name) {
+  CheckConfigText(text, source_name);
+  Context c{source_name, {}};
+  const YamlDocuments docs = CountYamlDocuments(text, source_name);
+  if (docs.count == 0) {
     throw ConfigError(source_name + ":1:1: (document): must be a mapping (got an empty document)");
   }
-  if (docs.size() > 1) {
-    Fail(c, docs[1].Mark(), "", "must be a single YAML document",
-         std::to_string(docs.size()) + " documents");
+  if (docs.count > 1) {
+    throw ConfigError(source_name + ":" + std::to_string(docs.second_line) + ":" +
+                      std::to_string(docs.second_column) +
+                      ": (document): must be a single YAML document (got more than one)");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): syntax error: " + OneLine(e.msg));
   }
   core::Scenario s;
   try {
-    s = ReadScenario(c, docs[0]);
+    s = ReadScenario(c, root);
   } catch (const YAML::Exception& e) {  // not expected: every node is type-checked before use
-    throw ConfigError(Where(source_name, e.mark) + ": (yaml): " + e.msg);
+    throw ConfigError(Where(source_name, e.mark) + ": (yaml): " + OneLine(e.msg));
   }
   Validate(c, s);
   return s;
 }
 
-core::Scenario LoadScenarioFile(const std::string& path) {
+std::string ReadConfigFile(const std::string& path) {
+  constexpr std::size_t kMaxConfigBytes = std::size_t{64} << 20;
   errno = 0;
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                              &std::fclose);
   const int open_errno = errno;
   if (!file) {
-    throw ConfigError(path + ": cannot open: " + std::generic_category().message(open_errno));
+    throw ConfigError(path + ":1:1: (file): cannot open: " +
+                      std::generic_category().message(open_errno));
   }
   std::string text;
   std::array<char, 1 << 16> buf{};
   std::size_t n = 0;
   errno = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), file.get())) > 0) text.append(buf.data(), n);
+  while ((n = std::fread(buf.data(), 1, buf.size(), file.get())) > 0) {
+    text.append(buf.data(), n);
+    // Bounds the memory a wrong path (say /dev/zero) can take.
+    if (text.size() > kMaxConfigBytes) {
+      throw ConfigError(path + ":1:1: (file): larger than " + std::to_string(kMaxConfigBytes >> 20) +
+                        " MiB, not a configuration file");
+    }
+  }
   const int read_errno = errno;
   if (std::ferror(file.get()) != 0) {
-    throw ConfigError(path + ": cannot read: " + std::generic_category().message(read_errno));
+    throw ConfigError(path + ":1:1: (file): cannot read: " +
+                      std::generic_category().message(read_errno));
   }
-  return LoadScenarioText(text, path);
+  return text;
+}
+
+core::Scenario LoadScenarioFile(const std::string& path) {
+  return LoadScenarioText(ReadConfigFile(path), path);
 }
 
 std::string ScenarioToYaml(const core::Scenario& s) {

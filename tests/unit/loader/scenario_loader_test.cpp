@@ -292,7 +292,7 @@ std::vector<BadCase> BadCases() {
       {"BadIndentation", "name: t\n  dt_s: 3\n", "t.yaml:2:7: (yaml): syntax error: "},
       {"EmptyDocument", "# nothing\n", "t.yaml:1:1: (document): "},
       {"RootNotMapping", "- a\n- b\n", "t.yaml:1:1: (document): must be a mapping"},
-      {"TwoDocuments", Header("") + "---\nname: u\n", "t.yaml:8:1: (document): "},
+      {"TwoDocuments", Header("") + "---\nname: u\n", "t.yaml:7:1: (document): "},
       {"UnknownTopLevelKey", Header("speed: 3\n"), "t.yaml:2:1: speed: unknown key"},
       {"UnknownNestedKey", Header("algorithm:\n  sensor:\n    rang_m: 100\n"),
        "t.yaml:4:5: algorithm.sensor.rang_m: unknown key"},
@@ -405,7 +405,7 @@ TEST(ScenarioLoader, MissingFileNamesPathAndReason) {
     LoadScenarioFile(path);
     FAIL() << "loaded a missing file";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot open: No such file or directory");
+    EXPECT_EQ(std::string(e.what()), path + ":1:1: (file): cannot open: No such file or directory");
   }
 }
 
@@ -415,7 +415,7 @@ TEST(ScenarioLoader, UnreadableFileNamesPathAndReason) {
     LoadScenarioFile(path);
     FAIL() << "loaded a directory";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot read: Is a directory");
+    EXPECT_EQ(std::string(e.what()), path + ":1:1: (file): cannot read: Is a directory");
   }
 }
 
