@@ -40,11 +40,19 @@ class SeparationAssembler {
   void AddTick(std::uint64_t step, std::vector<std::uint32_t> active);
   // States of steps already emitted are ignored.
   void AddState(std::uint64_t step, const AgentState& state);
-  // The run is over: no later tick will come to give up a blocked step.
-  void SetEnded() { ended_ = true; }
+  // The run is over and its last step is `last_step` (every step up to it
+  // has a tick): no later tick will come to give up a blocked step, and
+  // nothing is complete before every step up to `last_step` is measured or
+  // given up.
+  void SetEnded(std::uint64_t last_step) {
+    ended_ = true;
+    last_step_ = last_step;
+  }
 
   // Emits (through `on_step`) every step now complete and gives up blocked
-  // ones (at once if `give_up`). Returns true when nothing is pending.
+  // ones (at once if `give_up`; then steps up to the last one whose ticks
+  // never came are a gap too). Returns true when nothing is pending: no tick
+  // waits and, once the end is known, every step up to the last is done.
   template <typename OnStep>
   bool Poll(double now_s, bool give_up, OnStep&& on_step);
 
@@ -68,6 +76,7 @@ class SeparationAssembler {
   std::optional<std::uint64_t> blocked_step_;
   double blocked_since_s_ = 0.0;
   bool ended_ = false;
+  std::optional<std::uint64_t> last_step_;
   std::vector<Gap> gaps_;
 };
 
@@ -75,18 +84,22 @@ template <typename OnStep>
 bool SeparationAssembler::Poll(double now_s, bool give_up, OnStep&& on_step) {
   if (!scenario_) {
     while (give_up && !ticks_.empty()) Skip();  // never measurable
-    return ticks_.empty();
-  }
-  for (;;) {
-    const Ready ready = Check(now_s, give_up);
-    if (ready == Ready::kNo) break;
-    if (ready == Ready::kComplete) {
-      on_step(Measure());
-    } else {
-      Skip();
+  } else {
+    for (;;) {
+      const Ready ready = Check(now_s, give_up);
+      if (ready == Ready::kNo) break;
+      if (ready == Ready::kComplete) {
+        on_step(Measure());
+      } else {
+        Skip();
+      }
     }
   }
-  return ticks_.empty();
+  if (give_up && ticks_.empty() && last_step_ && next_step_ <= *last_step_) {
+    AddGap(next_step_, *last_step_);  // their ticks never came
+    next_step_ = *last_step_ + 1;
+  }
+  return ticks_.empty() && (!last_step_ || next_step_ > *last_step_);
 }
 
 }  // namespace uavsim::core

@@ -189,7 +189,7 @@ void MonitorNode::HandleTicks() {
     last_tick_at_ = Clock::now();
     ticked_ = true;
     r.steps.AddTick(t.step(), t.active());
-    if (t.command() == wire::TICK_END) r.steps.SetEnded();
+    if (t.command() == wire::TICK_END) r.steps.SetEnded(t.step());
     RecordCompleteSteps(r);
   });
 }
@@ -259,7 +259,7 @@ bool MonitorNode::FinishRun(RunData& r, bool give_up) {
   const bool overdue = give_up || Clock::now() - r.summary_at > std::chrono::duration_cast<Clock::duration>(
                                                                     std::chrono::duration<double>(options_.world_timeout_s));
   if (!r.summary_written) {
-    r.steps.SetEnded();
+    r.steps.SetEnded(r.summary->outcome.steps);
     if (!RecordCompleteSteps(r, overdue)) return false;
     RunSummary& s = *r.summary;
     s.events = r.events;

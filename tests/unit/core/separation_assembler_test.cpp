@@ -113,7 +113,7 @@ TEST(SeparationAssembler, TheLastStepWaitsForTheEndThenGivesUp) {
   // No later step and the run not over: wait, however long.
   EXPECT_FALSE(a.Poll(0.0, false, std::ref(sink)));
   EXPECT_FALSE(a.Poll(99.0, false, std::ref(sink)));
-  a.SetEnded();  // the deadline runs from here
+  a.SetEnded(0);  // the deadline runs from here
   EXPECT_FALSE(a.Poll(100.0, false, std::ref(sink)));
   EXPECT_FALSE(a.Poll(100.4, false, std::ref(sink)));
   EXPECT_TRUE(a.Poll(100.5, false, std::ref(sink)));
@@ -135,6 +135,36 @@ TEST(SeparationAssembler, StepsWithoutATickAreAGapAndGapsMerge) {
   EXPECT_EQ(sink.steps[0].step, 4u);
   ASSERT_EQ(a.gaps().size(), 1u);
   EXPECT_EQ(a.gaps()[0], SeparationAssembler::Gap(0, 3));
+}
+
+TEST(SeparationAssembler, TheRunIsNotDoneBeforeItsLastStepsTicksCame) {
+  SeparationAssembler a(1.0);
+  a.SetScenario(TwoAgents());
+  Sink sink;
+  Feed(a, 0);
+  Feed(a, 1);
+  a.SetEnded(3);  // the outcome says step 3 is the last; ticks 2 and 3 are still on their way
+  EXPECT_FALSE(a.Poll(0.0, false, std::ref(sink)));
+  EXPECT_EQ(sink.steps.size(), 2u);
+  Feed(a, 2);
+  EXPECT_FALSE(a.Poll(0.0, false, std::ref(sink)));
+  Feed(a, 3);
+  EXPECT_TRUE(a.Poll(0.0, false, std::ref(sink)));
+  EXPECT_EQ(sink.steps.size(), 4u);
+  EXPECT_TRUE(a.gaps().empty());
+}
+
+TEST(SeparationAssembler, GivingUpAtTheEndCoversTheStepsWithoutTicks) {
+  SeparationAssembler a(1.0);
+  a.SetScenario(TwoAgents());
+  Sink sink;
+  Feed(a, 0);
+  a.SetEnded(4);
+  EXPECT_TRUE(a.Poll(0.0, true, std::ref(sink)));
+  EXPECT_EQ(sink.steps.size(), 1u);
+  ASSERT_EQ(a.gaps().size(), 1u);
+  EXPECT_EQ(a.gaps()[0], SeparationAssembler::Gap(1, 4));
+  EXPECT_EQ(a.next_step(), 5u);
 }
 
 TEST(SeparationAssembler, GiveUpWithoutAScenarioLeavesOnlyGaps) {
