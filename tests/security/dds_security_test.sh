@@ -251,7 +251,9 @@ rogue)
   # Control: without security the same rogue is matched and answered.
   start_rogue control "$domain2" --exit-on-assign
   sleep 1
-  run_uavsim plain --domain "$domain2"
+  # In real time (about 9 s): the world's new participant needs a moment to
+  # discover the rogue's VOLATILE tick reader; a fast run may be over first.
+  run_uavsim plain --domain "$domain2" --realtime --speed 4
   eval "p=\$rogue_pid_control"
   kill -TERM "$p" 2>/dev/null
   wait_pid "$p" 10 || fail "control rogue did not stop"
