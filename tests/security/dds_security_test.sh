@@ -241,11 +241,15 @@ rogue)
   sleep 1
   run_uavsim forged --secure "$work/sec" --domain "$domain" --join-timeout-s 15 -v
   rc=$?
-  if [ "$rc" -eq 0 ]; then
+  # A run in which no agent was lost must have the golden hash (anything
+  # else would be an injection); agents lost at the start (their state 0
+  # never arrived) or a failed join are the denial of service noted above.
+  if [ "$rc" -eq 0 ] && grep -q " 0 lost" "$work/forged.out"; then
     expect_hash forged "$hash" 0
   else
-    echo "NOTE: the secured run with the forged-permissions rogue present did not complete (uavsim exit $rc):"
-    grep -E "join timeout|sent no state 0" "$work/forged.err" | sed 's/^/NOTE:   /'
+    echo "NOTE: the secured run with the forged-permissions rogue present did not complete normally (uavsim exit $rc):"
+    grep -E "^outcome:" "$work/forged.out" | sed 's/^/NOTE:   /'
+    grep -E "join timeout|sent no state 0|declared lost" "$work/forged.err" | sed 's/^/NOTE:   /'
   fi
   stop_rogues forged
   # Control: without security the same rogue is matched and answered.
