@@ -128,10 +128,13 @@
              (default 3 s; sent only while a reader has not acknowledged). -->
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <!-- The reader keeps 16 per agent: a monitor starved of CPU for longer
          than a run (Monte Carlo serves runs back to back) must still see
-         every run's assignment, not only the latest. -->
+         every run's assignment, not only the latest. Assignments carry the
+         scenario text (unbounded): dynamic history memory, since the
+         preallocated pool for 4096 of them cost every agent about 6 MB. -->
     <data_reader profile_name="uavsim.assign.reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
@@ -144,6 +147,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
     <!-- tick: world -> all. Lockstep means at most one tick is in flight for
