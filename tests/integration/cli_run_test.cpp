@@ -18,12 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
-  return buf;
-}
-
 // /dev/shm files of a domain's ports (fastrtps_port<P>*, sem.fastrtps_port<P>*).
 std::vector<std::string> PortFilesOf(int domain) {
   std::vector<std::string> out;

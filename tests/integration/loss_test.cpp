@@ -16,19 +16,10 @@
 namespace uavsim::itest {
 namespace {
 
-std::string Hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
-  return buf;
-}
-
 void LossyRun(const std::string& name, int percent, int domain) {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
-  long separation_rows = 1;  // the CSV header
-  for (const auto& step : reference.steps) {
-    separation_rows += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
-  }
+  const long separation_rows = SeparationCsvLines(scenario, reference);
   const std::vector<std::string> loss{"--loss-percent", std::to_string(percent)};
   Nodes nodes("loss_" + name + "_" + std::to_string(percent), domain);
   cli::ChildProcess& monitor = nodes.StartMonitor(loss);

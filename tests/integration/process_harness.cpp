@@ -1,10 +1,13 @@
 #include "tests/integration/process_harness.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
+
+#include "core/run_tracker.hpp"
 
 namespace uavsim::itest {
 
@@ -128,6 +131,20 @@ bool Nodes::WaitAll(double timeout_s) {
     if (!p->WaitFor(left > 0 ? left : 0)) return false;
   }
   return true;
+}
+
+std::string Hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+long SeparationCsvLines(const core::Scenario& scenario, const core::RunResult& reference) {
+  long lines = 1;  // the header
+  for (const auto& step : reference.steps) {
+    lines += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
+  }
+  return lines;
 }
 
 }  // namespace uavsim::itest

@@ -14,12 +14,18 @@
 
 #include "cli/child_process.hpp"
 #include "cli/shm_cleanup.hpp"
+#include "core/simulator.hpp"
 
 namespace uavsim::itest {
 
 std::string BinDir();       // where the node executables are
 std::string SourceDir();    // the source tree (scenarios, profiles)
 std::string Scenario(const std::string& name);  // config/scenarios/<name>.yaml
+// 16 lower-case hex digits, as uavsim prints state hashes.
+std::string Hex(std::uint64_t v);
+// Lines of the monitor's separations.csv for the run `reference` (kept
+// states): the header plus one row per pair active at each step.
+long SeparationCsvLines(const core::Scenario& scenario, const core::RunResult& reference);
 
 std::string ReadFile(const std::string& path);
 // Polls `path` until it contains `needle` or `timeout_s` passes.

@@ -17,12 +17,6 @@
 namespace uavsim::itest {
 namespace {
 
-std::string Hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
-  return buf;
-}
-
 std::size_t Occurrences(const std::string& text, const std::string& needle) {
   std::size_t n = 0;
   for (auto pos = text.find(needle); pos != std::string::npos; pos = text.find(needle, pos + 1)) ++n;
@@ -47,10 +41,7 @@ void ExpectKinds(const std::string& what, const std::string& line, const std::ve
 void RogueRun(const std::string& name, int domain) {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
-  long separation_rows = 1;  // the CSV header
-  for (const auto& step : reference.steps) {
-    separation_rows += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
-  }
+  const long separation_rows = SeparationCsvLines(scenario, reference);
 
   Nodes nodes("rogue_" + name, domain);
   cli::ChildProcess& monitor = nodes.StartMonitor();
