@@ -214,6 +214,7 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
     rc = 130;
   } else {
     rc = world.exit_code().value_or(1);
+    if (rc != 0) std::fprintf(stderr, "uavsim: world exit code %d\n", rc);
     // After the world's shutdown command the others exit by themselves.
     for (auto& c : children) {
       if (!c->WaitFor(5.0)) {
@@ -232,7 +233,6 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
   for (auto& c : children) pids.push_back(c->pid());
   const auto removed = shm.Clean(pids);
   if (!removed.empty()) std::fprintf(stderr, "uavsim: removed %zu stale /dev/shm files\n", removed.size());
-  if (rc != 0 && !interrupted) std::fprintf(stderr, "uavsim: world exit code %d\n", rc);
   return rc;
 }
 
