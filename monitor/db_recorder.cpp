@@ -120,38 +120,38 @@ void DbRecorder::RecordState(std::uint64_t run_id, std::uint64_t step, const cor
   WriteCompleteSteps(run_id, r);
 }
 
-// Step k+1 is complete when, for every agent active at k, its state k+1 or
-// its `lost` event at k or before is in.
+// Step `step` from the states at step-1 (r.current): every agent active
+// there needs its state `step` or its `lost` event at step-1 or before;
+// agents not active are carried unchanged. Nothing if one is missing.
+std::optional<core::StepRecord> DbRecorder::Assemble(const Run& r, std::uint64_t step) const {
+  const std::size_t n = r.current.size();
+  const auto at = r.states.find(step);
+  core::StepRecord rec{step, r.current, std::vector<core::Decision>(n), std::vector<double>(n, 0.0)};
+  for (std::uint32_t id = 0; id < n; ++id) {
+    if (!r.current[id].IsActive()) continue;  // arrived or lost: carried unchanged
+    const auto lost = r.lost.find(id);
+    if (lost != r.lost.end() && lost->second < step) {
+      rec.states[id].status = core::AgentStatus::kLost;  // as core::Lockstep::MarkLost
+      continue;
+    }
+    if (at == r.states.end()) return std::nullopt;
+    const auto s = at->second.find(id);
+    if (s == at->second.end()) return std::nullopt;
+    rec.states[id] = s->second.state;
+    rec.compute_us[id] = s->second.compute_time_s * 1e6;
+    rec.decisions[id] = s->second.decision;
+  }
+  return rec;
+}
+
 void DbRecorder::WriteCompleteSteps(std::uint64_t run_id, Run& r) {
   if (!r.scenario) return;
-  const std::size_t n = r.current.size();
   while (!r.outcome || r.next_step <= r.outcome->steps) {
-    const std::uint64_t k = r.next_step - 1;
-    const auto lost_at = [&](std::uint32_t id) {
-      const auto it = r.lost.find(id);
-      return it != r.lost.end() && it->second <= k;
-    };
-    const auto at_it = r.states.find(k + 1);
-    bool complete = std::any_of(r.current.begin(), r.current.end(), [](const auto& s) { return s.IsActive(); });
-    for (std::uint32_t id = 0; id < n && complete; ++id) {
-      const bool got = at_it != r.states.end() && at_it->second.count(id) > 0;
-      if (r.current[id].IsActive() && !got && !lost_at(id)) complete = false;
-    }
-    if (!complete) break;
-    core::StepRecord rec{k + 1, r.current, std::vector<core::Decision>(n), std::vector<double>(n, 0.0)};
-    for (std::uint32_t id = 0; id < n; ++id) {
-      if (!r.current[id].IsActive()) continue;  // arrived or lost: carried unchanged
-      if (lost_at(id)) {
-        rec.states[id].status = core::AgentStatus::kLost;  // as core::Lockstep::MarkLost
-      } else {
-        const Sample& s = at_it->second.at(id);
-        rec.states[id] = s.state;
-        rec.compute_us[id] = s.compute_time_s * 1e6;
-        rec.decisions[id] = s.decision;
-      }
-    }
-    r.states.erase(r.states.begin(), r.states.upper_bound(k + 1));
-    WriteStep(r, rec);
+    if (std::none_of(r.current.begin(), r.current.end(), [](const auto& s) { return s.IsActive(); })) break;
+    const std::optional<core::StepRecord> rec = Assemble(r, r.next_step);
+    if (!rec) break;
+    r.states.erase(r.states.begin(), r.states.upper_bound(rec->step));
+    WriteStep(r, *rec);
   }
   FinishIfDone(run_id, r);
 }
@@ -203,25 +203,12 @@ void DbRecorder::GiveUp(std::uint64_t run_id) {
   const auto it = runs_.find(run_id);
   if (it == runs_.end() || !it->second.outcome) return;
   Run& r = it->second;
-  const std::size_t n = r.current.size();
-  for (const auto& [step, samples] : r.states) {
+  // Later steps whose states are all in (relative to the last written
+  // one): the writer records the holes before them as gaps.
+  for (const auto& entry : r.states) {
+    const std::uint64_t step = entry.first;
     if (step < r.next_step || step > r.outcome->steps) continue;
-    core::StepRecord rec{step, r.current, std::vector<core::Decision>(n), std::vector<double>(n, 0.0)};
-    bool complete = true;
-    for (std::uint32_t id = 0; id < n && complete; ++id) {
-      if (!r.current[id].IsActive()) continue;
-      const auto s = samples.find(id);
-      if (s != samples.end()) {
-        rec.states[id] = s->second.state;
-        rec.compute_us[id] = s->second.compute_time_s * 1e6;
-        rec.decisions[id] = s->second.decision;
-      } else if (r.lost.count(id) > 0) {
-        rec.states[id].status = core::AgentStatus::kLost;
-      } else {
-        complete = false;
-      }
-    }
-    if (complete) WriteStep(r, rec);
+    if (const std::optional<core::StepRecord> rec = Assemble(r, step)) WriteStep(r, *rec);
   }
   if (r.next_step <= r.outcome->steps) {
     writer_.MarkGap(r.record_id, r.next_step, r.outcome->steps, "states not received before the deadline");

@@ -71,6 +71,7 @@ class DbRecorder : public RunRecorder {
   };
   // A run of this world run id left 'running' by an earlier monitor: continue it.
   bool Resume(const RunInfo& info, Run& r);
+  std::optional<core::StepRecord> Assemble(const Run& r, std::uint64_t step) const;
   void WriteCompleteSteps(std::uint64_t run_id, Run& r);
   void WriteStep(Run& r, const core::StepRecord& rec);
   void FinishIfDone(std::uint64_t run_id, Run& r);
