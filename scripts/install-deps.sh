@@ -21,6 +21,10 @@ PACKAGES=(
   python3-matplotlib python3-numpy
   # container files checked without an engine (docker-compose config, dockerfilelint from npm)
   docker-compose
+  # the compose swarm run for real (docker_compose_swarm: engine, base images made by debootstrap)
+  docker.io debootstrap
+  # interoperation with another DDS implementation (Cyclone DDS, its idlc)
+  cyclonedds-dev cyclonedds-tools
 )
 # Debian's npm, unless an npm is already there (e.g. a nodejs package that
 # bundles it and conflicts with Debian's npm).
