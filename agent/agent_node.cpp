@@ -14,9 +14,7 @@ namespace uavsim::agent {
 
 namespace {
 
-std::chrono::steady_clock::duration Seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
-}
+using dds::Seconds;
 
 std::string LoggerName(int slot) {
   return slot >= 0 ? "agent-" + std::to_string(slot) : "agent-p" + std::to_string(::getpid());
@@ -24,49 +22,45 @@ std::string LoggerName(int slot) {
 
 }  // namespace
 
-AgentNode::AgentNode(AgentOptions options) : options_(std::move(options)) {
-  log_ = dds::MakeLogger(LoggerName(options_.requested_slot), options_.node.log_level);
-  if (const double f = dds::LossTimeoutScale(options_.node.loss_percent); f > 1.0) {
-    options_.world_timeout_s *= f;
-    options_.start_timeout_s *= f;
-    options_.ready_timeout_s *= f;
+namespace {
+// Deadlines grow with the loss rate (liveliness and repairs take longer).
+AgentOptions Scaled(AgentOptions o) {
+  if (const double f = dds::LossTimeoutScale(o.node.loss_percent); f > 1.0) {
+    o.world_timeout_s *= f;
+    o.start_timeout_s *= f;
+    o.ready_timeout_s *= f;
+  }
+  return o;
+}
+}  // namespace
+
+AgentNode::AgentNode(AgentOptions options)
+    : options_(Scaled(std::move(options))),
+      node_(options_.node, LoggerName(options_.requested_slot)),
+      world_(options_.world_timeout_s, options_.start_timeout_s) {
+  if (const double f = node_.loss_scale(); f > 1.0) {
     log().info("{} % loss: deadlines scaled by {:.2f} (world lost after {:.1f} s without a tick)",
                options_.node.loss_percent, f, options_.world_timeout_s);
   }
-  stop_ = std::make_unique<dds::StopSignal>(wakeup_);
-  instance_id_ = dds::MakeInstanceId();
-  const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
-  dds::LoadProfiles(profiles);
-  log().debug("profiles {}", profiles);
-  participant_ = std::make_unique<dds::Participant>(options_.node, log_->name(), *log_);
+  dds::Participant& p = node_.participant();
+  dds::Wakeup* w = &node_.wakeup();
   // Readers first: by the time the world sees our join, they exist.
-  assign_reader_ = std::make_unique<dds::AssignReader>(*participant_, dds::kAssignTopic, &wakeup_);
-  tick_reader_ = std::make_unique<dds::TickReader>(*participant_, dds::kTickTopic, &wakeup_);
-  state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);
-  state_writer_ = std::make_unique<dds::StateWriter>(*participant_, dds::kStateTopic, &wakeup_);
-  join_writer_ = std::make_unique<dds::JoinWriter>(*participant_, dds::kJoinTopic, &wakeup_);
+  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
+  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w);
+  state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w);
+  state_writer_ = std::make_unique<dds::StateWriter>(p, dds::kStateTopic, w);
+  join_writer_ = std::make_unique<dds::JoinWriter>(p, dds::kJoinTopic, w);
 }
 
 AgentNode::~AgentNode() = default;
 
-void AgentNode::PublishJoin(bool idle) {
-  wire::Join j;
-  j.instance_id(instance_id_);
-  j.role(wire::ROLE_AGENT);
-  j.host(dds::HostName());
-  j.pid(static_cast<std::uint32_t>(::getpid()));
-  j.requested_slot(options_.requested_slot);
-  j.idle(idle);
-  join_writer_->Write(j);
-}
-
 int AgentNode::Run() {
-  PublishJoin(true);
-  log().info("joined domain {} as {}", options_.node.domain_id, instance_id_);
+  node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
+  log().info("joined domain {} as {}", options_.node.domain_id, node_.instance_id());
   while (!shutdown_) {
-    if (stop_->requested()) {
-      log().info("signal {}: exiting", stop_->signal());
-      return kExitOk;
+    if (node_.stop().requested()) {
+      log().info("signal {}: exiting", node_.stop().signal());
+      return dds::kExitOk;
     }
     HandleAssigns();
     HandleTicks();
@@ -80,13 +74,12 @@ int AgentNode::Run() {
     const std::uint64_t needed = StatesNeeded();
     state_reader_->WakeWhenUnread(needed);
     if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
-    wakeup_.WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
+    node_.wakeup().WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states.
-  const bool acked = state_writer_->get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-                         options_.world_timeout_s)) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  const bool acked = state_writer_->WaitForAcknowledgments(options_.world_timeout_s);
   log().info("shutdown command: exiting{}", acked ? "" : " (states not acknowledged by every reader)");
-  return kExitOk;
+  return dds::kExitOk;
 }
 
 std::uint64_t AgentNode::StatesNeeded() const {
@@ -101,7 +94,7 @@ std::uint64_t AgentNode::StatesNeeded() const {
 
 void AgentNode::HandleAssigns() {
   assign_reader_->TakeAll([&](const wire::Assign& a, const eprosima::fastdds::dds::SampleInfo& info) {
-    if (a.instance_id() != instance_id_) return;  // someone else's
+    if (a.instance_id() != node_.instance_id()) return;  // someone else's
     if (served_runs_.count(a.run_id()) != 0) return;
     if (run_) {
       log().warn("assignment to run {:016x} while in run {:016x}: ignored", a.run_id(), run_->run_id);
@@ -120,10 +113,7 @@ void AgentNode::HandleAssigns() {
       log().error("assigned slot {} but the scenario has {} agents", r.slot, r.scenario.agents.size());
       return;
     }
-    if (log_->name() != LoggerName(static_cast<int>(r.slot))) {
-      auto named = spdlog::get(LoggerName(static_cast<int>(r.slot)));
-      log_ = named ? named : dds::MakeLogger(LoggerName(static_cast<int>(r.slot)), options_.node.log_level);
-    }
+    node_.RenameLogger(LoggerName(static_cast<int>(r.slot)));
     r.controller = std::make_unique<core::AgentController>(r.slot, r.scenario.agents[r.slot], r.scenario.algorithm,
                                                            r.scenario.dt_s, r.scenario.waypoint_tolerance_m,
                                                            a.seed());
@@ -135,8 +125,9 @@ void AgentNode::HandleAssigns() {
                   r.slot_prefix.size(), r.scenario.agents.size());
       return;
     }
-    r.assigned_at = r.last_tick_at = Clock::now();
-    world_prefix_ = dds::PrefixOf(info.publication_handle);
+    r.assigned_at = Clock::now();
+    world_.Pin(dds::PrefixOf(info.publication_handle));
+    world_.RunStarted(r.assigned_at);
     log().info("assigned slot {} ('{}') of run {:016x}, scenario '{}', seed {}", r.slot,
                r.scenario.agents[r.slot].name, r.run_id, r.scenario.name, a.seed());
     served_runs_.insert(r.run_id);
@@ -157,14 +148,14 @@ void AgentNode::MaybePublishInitial() {
   }
   state_writer_->Write(dds::ToWire(run_->own, run_->run_id, 0, 0.0));
   run_->published_initial = true;
-  run_->last_tick_at = Clock::now();
+  world_.RestartTimer(Clock::now());
 }
 
 void AgentNode::HandleTicks() {
   tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) {
     // Ticks come from the world that assigned us (any world before that).
     const std::string source = dds::PrefixOf(info.publication_handle);
-    const bool from_world = world_prefix_.empty() || source == world_prefix_;
+    const bool from_world = world_.FromWorld(source);
     if (t.command() == wire::TICK_SHUTDOWN && from_world) {
       shutdown_ = true;
       return;
@@ -174,11 +165,10 @@ void AgentNode::HandleTicks() {
     std::optional<dds::Reject> bad = dds::CheckTick(t, run_->run_id, n);
     if (!bad && !from_world) bad = dds::Reject::kForeignWriter;
     if (bad) {
-      Reject(*bad, source, "tick");
+      node_.Reject(run_->rejects, *bad, source, "tick");
       return;
     }
-    run_->last_tick_at = Clock::now();
-    run_->ticked = true;
+    world_.Ticked(Clock::now());
     if (t.command() == wire::TICK_END) {
       EndRun("end of run");
       return;
@@ -196,7 +186,7 @@ void AgentNode::HandleStates() {
   // Between runs the samples stay in the reader: a peer's state 0 may come
   // before our assignment does.
   if (!run_) return;
-  const std::string own_prefix = participant_->prefix();
+  const std::string own_prefix = node_.participant().prefix();
   state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo& info) {
     const std::string source = dds::PrefixOf(info.publication_handle);
     if (source == own_prefix) return;  // ours, looped back
@@ -208,7 +198,7 @@ void AgentNode::HandleStates() {
     // Slot k's states come only from the participant assigned slot k.
     if (!bad && source != run_->slot_prefix[s.agent_id()]) bad = dds::Reject::kForeignWriter;
     if (bad) {
-      Reject(*bad, source, "state");
+      node_.Reject(run_->rejects, *bad, source, "state");
       return;
     }
     run_->states[s.step()][s.agent_id()] = dds::FromWire(s);
@@ -251,41 +241,23 @@ void AgentNode::MaybeStep() {
   r.states.erase(r.states.begin(), r.states.upper_bound(k));
 }
 
-void AgentNode::Reject(dds::Reject why, const std::string& source, const char* what) {
-  if (run_->rejects.Count(why, source)) {
-    log().warn("rejected a {} sample from {} ({}); further rejects from it are counted, not logged", what, source,
-               dds::ToString(why));
-  }
-}
-
 void AgentNode::EndRun(const char* why) {
   log().info("run {:016x} over ({}): {} steps flown, rejected samples: {} (from {} sources)", run_->run_id, why,
              run_->steps_done, run_->rejects.Summary(), run_->rejects.sources());
   run_.reset();
-  PublishJoin(true);
+  world_.RunEnded();
+  node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
 }
 
 std::optional<int> AgentNode::CheckWorld() {
-  const bool world_matched = !world_prefix_.empty() && tick_reader_->matched().Has(world_prefix_);
-  if (world_matched && tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
-  const double limit_s = run_ && run_->ticked ? options_.world_timeout_s : options_.start_timeout_s;
-  if (run_ && Clock::now() - run_->last_tick_at > Seconds(limit_s)) {
-    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", limit_s,
-                run_->run_id);
-    return kExitWorldLost;
+  const bool matched = !world_.pinned().empty() && tick_reader_->matched().Has(world_.pinned());
+  if (!run_ && options_.persist &&
+      world_.Check(Clock::now(), matched, tick_reader_->alive_writers()) == dds::WorldWatchdog::Verdict::kGone) {
+    log().info("the world left; staying up for the next one (--persist)");
+    world_.Forget();
+    return std::nullopt;
   }
-  if (world_seen_alive_ && (!world_matched || tick_reader_->alive_writers() == 0)) {
-    if (!run_ && options_.persist) {
-      log().info("the world left; staying up for the next one (--persist)");
-      world_seen_alive_ = false;
-      world_prefix_.clear();
-      return std::nullopt;
-    }
-    log().error("the world's tick writer is gone ({}): world lost, exiting",
-                world_matched ? "liveliness lost" : "unmatched");
-    return kExitWorldLost;
-  }
-  return std::nullopt;
+  return node_.CheckWorld(world_, *tick_reader_, run_ ? run_->run_id : 0);
 }
 
 }  // namespace uavsim::agent

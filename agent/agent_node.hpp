@@ -20,7 +20,7 @@
 
 #include "core/agent_controller.hpp"
 #include "core/scenario.hpp"
-#include "dds/node_support.hpp"
+#include "dds/node.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
 
@@ -37,15 +37,11 @@ struct AgentOptions {
   bool persist = false;            // survive the world leaving (serve the next world)
 };
 
-// Exit codes of Run().
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitError = 1;
-inline constexpr int kExitWorldLost = 3;
-
 class AgentNode {
  public:
   explicit AgentNode(AgentOptions options);
   ~AgentNode();
+  // Exit codes: dds::kExitOk (shutdown command or signal), kExitWorldLost.
   int Run();
 
  private:
@@ -60,8 +56,6 @@ class AgentNode {
     bool published_initial = false;
     std::uint32_t readers_expected = 0;
     Clock::time_point assigned_at;
-    Clock::time_point last_tick_at;
-    bool ticked = false;                // a tick of the run came
     std::optional<wire::Tick> pending;  // tick waiting for states
     // step -> agent id -> state of that step (others only).
     std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;
@@ -70,7 +64,6 @@ class AgentNode {
     std::uint64_t steps_done = 0;
   };
 
-  void PublishJoin(bool idle);
   void HandleAssigns();
   void HandleTicks();
   void HandleStates();
@@ -79,18 +72,13 @@ class AgentNode {
   // How many unread state samples make a step possible (kNeverWake if none).
   std::uint64_t StatesNeeded() const;
   void EndRun(const char* why);
-  // Counts a rejected sample of the current run; logs it the first time per source.
-  void Reject(dds::Reject why, const std::string& source, const char* what);
   // Returns an exit code if the world is gone, else nullopt.
   std::optional<int> CheckWorld();
-  spdlog::logger& log() { return *log_; }
+  spdlog::logger& log() { return node_.log(); }
 
   AgentOptions options_;
-  std::string instance_id_;
-  std::shared_ptr<spdlog::logger> log_;
-  dds::Wakeup wakeup_;
-  std::unique_ptr<dds::StopSignal> stop_;
-  std::unique_ptr<dds::Participant> participant_;
+  dds::Node node_;
+  dds::WorldWatchdog world_;
   std::unique_ptr<dds::JoinWriter> join_writer_;
   std::unique_ptr<dds::StateWriter> state_writer_;
   std::unique_ptr<dds::AssignReader> assign_reader_;
@@ -98,8 +86,6 @@ class AgentNode {
   std::unique_ptr<dds::StateReader> state_reader_;
   std::optional<RunState> run_;
   std::set<std::uint64_t> served_runs_;
-  std::string world_prefix_;   // participant prefix of the world that assigned us
-  bool world_seen_alive_ = false;
   bool shutdown_ = false;
 };
 

@@ -1,12 +1,8 @@
 // uavsim-agent: one UAV process. See agent_node.hpp.
-#include <cstdio>
-#include <exception>
-
 #include <CLI/CLI.hpp>
 
-#include "dds/dds_error.hpp"
-
 #include "agent/agent_node.hpp"
+#include "dds/node.hpp"
 
 int main(int argc, char** argv) {
   uavsim::agent::AgentOptions options;
@@ -21,21 +17,8 @@ int main(int argc, char** argv) {
                  "how long to wait for the other state readers to match before state 0")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--persist", options.persist, "stay up when the world leaves (serve the next world)");
-  app.failure_message(CLI::FailureMessage::help);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return e.get_exit_code() == 0 ? 0 : 2;
-  }
-  try {
+  return uavsim::dds::RunNodeMain("uavsim-agent", app, argc, argv, [&] {
     uavsim::agent::AgentNode node(options);
     return node.Run();
-  } catch (const uavsim::dds::ProfileError& e) {
-    std::fprintf(stderr, "uavsim-agent: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "uavsim-agent: %s\n", e.what());
-    return uavsim::agent::kExitError;
-  }
+  });
 }

@@ -17,6 +17,7 @@
 
 #include "cli/montecarlo_table.hpp"
 #include "cli/run_recorder.hpp"
+#include "core/hex.hpp"
 #include "core/simulator.hpp"
 #include "core/statistics.hpp"
 #include "loader/scenario_loader.hpp"
@@ -200,8 +201,7 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
         return 1;
       }
       core::RunSummary summary = SummaryFromRecord(reader, it->second);
-      char hex[17];
-      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(summary.state_hash));
+      const std::string hex = core::Hex16(summary.state_hash);
       if (o["state_hash"] != hex || o["seed"] != std::to_string(opt.seed + i)) {
         std::cerr << "uavsim montecarlo: run " << o["run"] << ": the record says seed " << summary.seed << " hash "
                   << hex << ", the world seed " << o["seed"] << " hash " << o["state_hash"] << "\n";

@@ -3,13 +3,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/hex.hpp"
+
 namespace uavsim::cli {
 
-std::string HashHex(std::uint64_t hash) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
-  return buf;
-}
+std::string HashHex(std::uint64_t hash) { return core::Hex16(hash); }
 
 std::string FormatOutcome(const core::Scenario& scenario, const core::Outcome& o) {
   std::ostringstream os;

@@ -14,6 +14,6 @@ namespace uavsim::cli {
 std::string FormatOutcome(const core::Scenario& scenario, const core::Outcome& outcome);
 
 // The state hash as 16 lower-case hex digits.
-std::string HashHex(std::uint64_t hash);
+std::string HashHex(std::uint64_t hash);  // core::Hex16
 
 }  // namespace uavsim::cli

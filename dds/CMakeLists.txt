@@ -18,6 +18,8 @@ add_library(uavsim_dds STATIC
   conversions.cpp
   validation.cpp
   node_support.cpp
+  world_watchdog.cpp
+  node.cpp
 )
 target_include_directories(uavsim_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavsim_dds

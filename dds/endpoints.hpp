@@ -99,8 +99,16 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     }
   }
 
+  // Blocks until every matched reliable reader acknowledged every sample
+  // written so far, or `timeout_s` passed (negative: 0). True when all were
+  // acknowledged. Fast DDS 2.9 reports TRANSIENT_LOCAL writers as never fully
+  // acknowledged here (measured), so for those it is best effort.
+  bool WaitForAcknowledgments(double timeout_s) {
+    const eprosima::fastrtps::Duration_t wait(timeout_s > 0 ? timeout_s : 0.0);
+    return writer_->wait_for_acknowledgments(wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   const MatchSet& matched() const { return matched_; }
-  eprosima::fastdds::dds::DataWriter* get() { return writer_; }
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {

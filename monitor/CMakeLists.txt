@@ -1,11 +1,14 @@
-# uavsim-monitor: the recorder of a domain's runs.
-add_executable(uavsim-monitor
-  main.cpp
+# The monitor: a library (the node and its recorders, unit-testable) and the thin uavsim-monitor.
+add_library(uavsim_monitor STATIC
   monitor_node.cpp
   file_recorder.cpp
   db_recorder.cpp
 )
-target_link_libraries(uavsim-monitor PRIVATE uavsim_dds uavsim_loader uavsim_record uavsim_core uavsim_warnings)
-target_compile_definitions(uavsim-monitor PRIVATE UAVSIM_VERSION="${PROJECT_VERSION}"
+target_include_directories(uavsim_monitor PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavsim_monitor PUBLIC uavsim_dds uavsim_loader uavsim_record uavsim_core PRIVATE uavsim_warnings)
+target_compile_definitions(uavsim_monitor PRIVATE UAVSIM_VERSION="${PROJECT_VERSION}"
   UAVSIM_GIT_REVISION="${UAVSIM_GIT_REVISION}")
+
+add_executable(uavsim-monitor main.cpp)
+target_link_libraries(uavsim-monitor PRIVATE uavsim_monitor uavsim_warnings)
 set_target_properties(uavsim-monitor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include "core/hex.hpp"
 #include "core/run_tracker.hpp"
 #include "dds/conversions.hpp"
 #include "dds/guid.hpp"
@@ -16,48 +17,47 @@ namespace {
 using eprosima::fastdds::dds::SampleInfo;
 constexpr std::uint32_t kMaxAgents = 256;  // max_instances of the state topic
 constexpr std::size_t kMaxHeldStates = 4096;  // states of not yet assigned runs
+
+// Deadlines grow with the loss rate (liveliness and repairs take longer).
+MonitorOptions Scaled(MonitorOptions o) {
+  if (const double f = dds::LossTimeoutScale(o.node.loss_percent); f > 1.0) {
+    o.world_timeout_s *= f;
+    o.start_timeout_s *= f;
+    o.gap_after_s *= f;
+  }
+  return o;
+}
 }  // namespace
 
 MonitorNode::MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder)
-    : options_(std::move(options)),
+    : options_(Scaled(std::move(options))),
       recorder_(std::move(recorder)),
-      log_(dds::MakeLogger("monitor", options_.node.log_level)) {
-  if (const double f = dds::LossTimeoutScale(options_.node.loss_percent); f > 1.0) {
-    options_.world_timeout_s *= f;
-    options_.start_timeout_s *= f;
-    options_.gap_after_s *= f;
+      node_(options_.node, "monitor"),
+      world_(options_.world_timeout_s, options_.start_timeout_s) {
+  if (const double f = node_.loss_scale(); f > 1.0) {
     log().info("{} % loss: deadlines scaled by {:.2f} (world lost after {:.1f} s without a tick)",
                options_.node.loss_percent, f, options_.world_timeout_s);
   }
-  stop_ = std::make_unique<dds::StopSignal>(wakeup_);
-  const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
-  dds::LoadProfiles(profiles);
-  participant_ = std::make_unique<dds::Participant>(options_.node, "monitor", *log_);
-  assign_reader_ = std::make_unique<dds::AssignReader>(*participant_, dds::kAssignTopic, &wakeup_);
-  tick_reader_ = std::make_unique<dds::TickReader>(*participant_, dds::kTickTopic, &wakeup_);
-  state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);
-  event_reader_ = std::make_unique<dds::EventReader>(*participant_, dds::kEventTopic, &wakeup_);
-  outcome_reader_ = std::make_unique<dds::OutcomeReader>(*participant_, dds::kOutcomeTopic, &wakeup_);
-  join_writer_ = std::make_unique<dds::JoinWriter>(*participant_, dds::kJoinTopic, &wakeup_);
+  dds::Participant& p = node_.participant();
+  dds::Wakeup* w = &node_.wakeup();
+  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
+  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w);
+  state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w);
+  event_reader_ = std::make_unique<dds::EventReader>(p, dds::kEventTopic, w);
+  outcome_reader_ = std::make_unique<dds::OutcomeReader>(p, dds::kOutcomeTopic, w);
+  join_writer_ = std::make_unique<dds::JoinWriter>(p, dds::kJoinTopic, w);
 }
 
 MonitorNode::~MonitorNode() = default;
 
 int MonitorNode::Run() {
-  wire::Join j;
-  j.instance_id(dds::MakeInstanceId());
-  j.role(wire::ROLE_MONITOR);
-  j.host(dds::HostName());
-  j.pid(static_cast<std::uint32_t>(::getpid()));
-  j.requested_slot(-1);
-  j.idle(true);
-  join_writer_->Write(j);
+  node_.PublishJoin(*join_writer_, wire::ROLE_MONITOR, -1, true);
   log().info("recording domain {} into {}", options_.node.domain_id,
              options_.record_path.empty() ? options_.out_dir : options_.record_path);
   while (!shutdown_) {
-    if (stop_->requested()) {
-      log().info("signal {}: exiting", stop_->signal());
-      return kExitOk;
+    if (node_.stop().requested()) {
+      log().info("signal {}: exiting", node_.stop().signal());
+      return dds::kExitOk;
     }
     // Assignments first: they carry the scenario the rest is measured with.
     HandleAssigns();
@@ -67,7 +67,7 @@ int MonitorNode::Run() {
     HandleOutcomes();
     ServiceRuns();
     if (shutdown_) break;
-    if (auto rc = CheckWorld()) return *rc;
+    if (auto rc = node_.CheckWorld(world_, *tick_reader_, current_run_.value_or(0))) return *rc;
     // States come one per agent per step: wake once per step's worth of them.
     std::uint64_t batch = 1;
     if (current_run_ && runs_.count(*current_run_) > 0) {
@@ -75,7 +75,7 @@ int MonitorNode::Run() {
     }
     state_reader_->WakeWhenUnread(batch);
     if (state_reader_->unread() >= batch) continue;
-    wakeup_.WaitFor(std::chrono::milliseconds(100));
+    node_.wakeup().WaitFor(std::chrono::milliseconds(100));
   }
   // States may still be on their way when the shutdown comes: give the
   // recorder a moment to complete the runs whose outcome it has.
@@ -84,14 +84,14 @@ int MonitorNode::Run() {
   };
   const auto drain_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(std::max(2.0, options_.world_timeout_s)));
-  while (pending() && Clock::now() < drain_until && !stop_->requested()) {
+  while (pending() && Clock::now() < drain_until && !node_.stop().requested()) {
     HandleAssigns();
     HandleTicks();
     HandleStates();
     HandleEvents();
     HandleOutcomes();
     ServiceRuns();
-    if (pending()) wakeup_.WaitFor(std::chrono::milliseconds(20));
+    if (pending()) node_.wakeup().WaitFor(std::chrono::milliseconds(20));
   }
   // Whatever is still missing now will not come: record the gaps.
   for (auto it = runs_.begin(); it != runs_.end();) {
@@ -101,7 +101,10 @@ int MonitorNode::Run() {
       continue;
     }
     const bool closed = FinishRun(r, true);
-    if (closed && current_run_ == it->first) current_run_.reset();
+    if (closed && current_run_ == it->first) {
+      current_run_.reset();
+      world_.RunEnded();
+    }
     if (closed) recorded_runs_.insert(it->first);
     it = closed ? runs_.erase(it) : std::next(it);
   }
@@ -109,7 +112,7 @@ int MonitorNode::Run() {
   held_.clear();
   log().info("shutdown command: exiting; rejected samples of no assigned run: {} (from {} sources)",
              stray_rejects_.Summary(), stray_rejects_.sources());
-  return kExitOk;
+  return dds::kExitOk;
 }
 
 MonitorNode::RunData& MonitorNode::Data(std::uint64_t run_id) {
@@ -151,8 +154,8 @@ void MonitorNode::HandleAssigns() {
     }
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
-    last_tick_at_ = Clock::now();
-    ticked_ = false;
+    world_.Pin(r.world_prefix);
+    world_.RunStarted(Clock::now());
     // States of this run that came before its assignment.
     std::deque<HeldState> held;
     held.swap(held_);
@@ -172,13 +175,14 @@ void MonitorNode::HandleAssigns() {
 
 void MonitorNode::HandleTicks() {
   tick_reader_->TakeAll([&](const wire::Tick& t, const SampleInfo& info) {
+    const std::string source = dds::PrefixOf(info.publication_handle);
     if (t.command() == wire::TICK_SHUTDOWN) {
-      shutdown_ = true;
+      // The world's command only (any world before the first assignment).
+      if (world_.FromWorld(source)) shutdown_ = true;
       return;
     }
     RunData& r = Data(t.run_id());
     const std::uint32_t n = r.scenario ? static_cast<std::uint32_t>(r.scenario->agents.size()) : kMaxAgents;
-    const std::string source = dds::PrefixOf(info.publication_handle);
     std::optional<dds::Reject> bad = dds::CheckTick(t, t.run_id(), n);
     // A run's ticks come from the world that assigned it.
     if (!bad && r.scenario && source != r.world_prefix) bad = dds::Reject::kForeignWriter;
@@ -186,8 +190,7 @@ void MonitorNode::HandleTicks() {
       Reject(r, *bad, source, "tick");
       return;
     }
-    last_tick_at_ = Clock::now();
-    ticked_ = true;
+    if (r.scenario) world_.Ticked(Clock::now());
     r.steps.AddTick(t.step(), t.active());
     if (t.command() == wire::TICK_END) r.steps.SetEnded(t.step());
     RecordCompleteSteps(r);
@@ -233,11 +236,8 @@ void MonitorNode::OnState(const wire::State& s, const std::string& source) {
   RecordCompleteSteps(r);
 }
 
-void MonitorNode::Reject(RunData& r, dds::Reject why, const std::string& source, const char* what) {
-  if (r.rejects.Count(why, source)) {
-    log().warn("run {:016x}: rejected a {} sample from {} ({}); further rejects from it are counted, not logged",
-               r.info.run_id, what, source, dds::ToString(why));
-  }
+void MonitorNode::Reject(RunData& r, dds::Reject why, const std::string& source, const std::string& what) {
+  node_.Reject(r.rejects, why, source, what, "run " + core::Hex16(r.info.run_id) + ": ");
 }
 
 bool MonitorNode::RecordCompleteSteps(RunData& r, bool give_up) {
@@ -287,7 +287,10 @@ void MonitorNode::ServiceRuns() {
       continue;
     }
     const bool closed = FinishRun(r);
-    if (closed && current_run_ == it->first) current_run_.reset();
+    if (closed && current_run_ == it->first) {
+      current_run_.reset();
+      world_.RunEnded();
+    }
     if (closed) recorded_runs_.insert(it->first);
     it = closed ? runs_.erase(it) : std::next(it);
   }
@@ -333,20 +336,6 @@ void MonitorNode::HandleOutcomes() {
     r.summary_at = Clock::now();
     // Written by ServiceRuns once the run's steps are recorded (or overdue).
   });
-}
-
-std::optional<int> MonitorNode::CheckWorld() {
-  if (tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
-  const double limit_s = ticked_ ? options_.world_timeout_s : options_.start_timeout_s;
-  if (current_run_ && Clock::now() - last_tick_at_ > std::chrono::duration<double>(limit_s)) {
-    log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", limit_s, *current_run_);
-    return kExitWorldLost;
-  }
-  if (world_seen_alive_ && (tick_reader_->matched().count() == 0 || tick_reader_->alive_writers() == 0)) {
-    log().error("the world's tick writer is gone: world lost, exiting");
-    return kExitWorldLost;
-  }
-  return std::nullopt;
 }
 
 }  // namespace uavsim::monitor

@@ -20,7 +20,7 @@
 
 #include "core/scenario.hpp"
 #include "core/separation_assembler.hpp"
-#include "dds/node_support.hpp"
+#include "dds/node.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
 #include "monitor/run_recorder.hpp"
@@ -39,14 +39,11 @@ struct MonitorOptions {
   double gap_after_s = 1.0;
 };
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitError = 1;
-inline constexpr int kExitWorldLost = 3;
-
 class MonitorNode {
  public:
   MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder);
   ~MonitorNode();
+  // Exit codes: dds::kExitOk (shutdown command or signal), dds::kExitWorldLost.
   int Run();
 
  private:
@@ -72,7 +69,7 @@ class MonitorNode {
   // assignment (it may come first), validated once it has one.
   void OnState(const wire::State& s, const std::string& source);
   // Counts a rejected sample of `r`; logs it the first time per source.
-  void Reject(RunData& r, dds::Reject why, const std::string& source, const char* what);
+  void Reject(RunData& r, dds::Reject why, const std::string& source, const std::string& what);
   void HandleEvents();
   void HandleOutcomes();
   // Records the separations of every step now complete (gives up blocked
@@ -82,15 +79,12 @@ class MonitorNode {
   // recorded or overdue (or at once with `give_up`); true when closed.
   bool FinishRun(RunData& r, bool give_up = false);
   void ServiceRuns();
-  std::optional<int> CheckWorld();
-  spdlog::logger& log() { return *log_; }
+  spdlog::logger& log() { return node_.log(); }
 
   MonitorOptions options_;
   std::unique_ptr<RunRecorder> recorder_;
-  std::shared_ptr<spdlog::logger> log_;
-  dds::Wakeup wakeup_;
-  std::unique_ptr<dds::StopSignal> stop_;
-  std::unique_ptr<dds::Participant> participant_;
+  dds::Node node_;
+  dds::WorldWatchdog world_;
   std::unique_ptr<dds::AssignReader> assign_reader_;
   std::unique_ptr<dds::TickReader> tick_reader_;
   std::unique_ptr<dds::StateReader> state_reader_;
@@ -108,9 +102,6 @@ class MonitorNode {
   std::set<std::uint64_t> recorded_runs_;  // runs whose summary is written: late samples dropped
   dds::RejectCounter stray_rejects_;
   std::optional<std::uint64_t> current_run_;
-  Clock::time_point last_tick_at_;
-  bool ticked_ = false;  // a tick of the current run came
-  bool world_seen_alive_ = false;
   bool shutdown_ = false;
 };
 

@@ -7,11 +7,14 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "core/hex.hpp"
 #include "record/schema.hpp"
 #include "record/sqlite_db.hpp"
 
 namespace uavsim::record {
 namespace {
+
+using core::Hex16;
 
 std::string Num(double v) {
   std::array<char, 64> buf{};
@@ -31,12 +34,6 @@ std::string Json(const std::vector<double>& values) {
   std::string out = "[";
   for (double v : values) out += (out.size() > 1 ? "," : "") + Num(v);
   return out + "]";
-}
-
-std::string Hex16(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
 }
 
 // SQLite integers are signed 64-bit: a seed is stored as the same bits.

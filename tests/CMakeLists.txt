@@ -17,6 +17,7 @@ uavsim_unit_test(core_resolution_test unit/core/resolution_test.cpp)
 uavsim_unit_test(core_guidance_control_test unit/core/guidance_control_test.cpp)
 uavsim_unit_test(core_run_tracker_test unit/core/run_tracker_test.cpp)
 uavsim_unit_test(core_separation_assembler_test unit/core/separation_assembler_test.cpp)
+uavsim_unit_test(core_hex_test unit/core/hex_test.cpp)
 uavsim_unit_test(core_simulator_test unit/core/simulator_test.cpp)
 target_link_libraries(core_simulator_test PRIVATE uavsim_loader)
 target_compile_definitions(core_simulator_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -38,6 +39,29 @@ add_subdirectory(badinput)
 add_subdirectory(fuzz)
 
 if(UAVSIM_BUILD_DDS)
+  # The DDS boundary and the process libraries without a network: no
+  # participant is created (PX4 pattern: the algorithm library is tested, the
+  # thin module is not).
+  uavsim_unit_test(dds_unit_test
+    unit/dds/conversions_test.cpp
+    unit/dds/validation_test.cpp
+    unit/dds/profiles_test.cpp
+    unit/dds/node_options_test.cpp
+    unit/dds/address_list_test.cpp
+    unit/dds/guid_test.cpp
+    unit/dds/world_watchdog_test.cpp
+    unit/dds/node_test.cpp)
+  target_link_libraries(dds_unit_test PRIVATE uavsim_dds)
+  target_compile_definitions(dds_unit_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    UAVSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/unit_out")
+  uavsim_unit_test(world_unit_test unit/world/admission_test.cpp)
+  target_link_libraries(world_unit_test PRIVATE uavsim_world)
+  uavsim_unit_test(monitor_unit_test unit/monitor/file_recorder_test.cpp)
+  target_link_libraries(monitor_unit_test PRIVATE uavsim_monitor)
+  uavsim_unit_test(cli_shm_cleanup_test unit/cli/shm_cleanup_test.cpp)
+  target_link_libraries(cli_shm_cleanup_test PRIVATE uavsim_launch)
+  target_compile_definitions(cli_shm_cleanup_test PRIVATE UAVSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/unit_out")
+
   add_subdirectory(integration)
   add_subdirectory(security)
 endif()

@@ -19,40 +19,47 @@ void Admission::Update(dds::JoinReader& reader) {
   using eprosima::fastdds::dds::SampleInfo;
   reader.TakeAll(
       [&](const wire::Join& j, const SampleInfo& info) {
-        const std::string from = dds::PrefixOf(info.publication_handle);
-        const auto known = peers_.find(j.instance_id());
-        if (known != peers_.end() && known->second.prefix != from) {
-          // An instance id belongs to the participant that announced it first.
-          log_.warn("join for {} from participant {}, but it joined from {}: ignored", j.instance_id(), from,
-                    known->second.prefix);
-          return;
-        }
-        Peer& p = peers_[j.instance_id()];
-        const bool is_new = p.instance_id.empty();
-        p.instance_id = j.instance_id();
-        p.role = j.role();
-        p.host = j.host();
-        p.pid = j.pid();
-        p.requested_slot = j.requested_slot();
-        p.idle = j.idle();
-        p.prefix = from;
-        log_.trace("join sample from {}", p.prefix);
-        if (is_new) {
-          p.join_order = next_order_++;
-          log_.info("{} joined: {} (host {}, pid {}{})", j.role() == wire::ROLE_AGENT ? "agent" : "monitor",
-                    p.instance_id, p.host, p.pid,
-                    p.requested_slot >= 0 ? ", slot " + std::to_string(p.requested_slot) : "");
-        }
-        by_handle_[HandleText(info.instance_handle)] = p.instance_id;
+        OnJoin(j, dds::PrefixOf(info.publication_handle), HandleText(info.instance_handle));
       },
       [&](const SampleInfo& info) {
         if (info.instance_state == eprosima::fastdds::dds::ALIVE_INSTANCE_STATE) return;
-        auto it = by_handle_.find(HandleText(info.instance_handle));
-        if (it == by_handle_.end()) return;
-        log_.info("{} left", it->second);
-        peers_.erase(it->second);
-        by_handle_.erase(it);
+        OnLeft(HandleText(info.instance_handle));
       });
+}
+
+void Admission::OnJoin(const wire::Join& j, const std::string& from, const std::string& instance) {
+  const auto known = peers_.find(j.instance_id());
+  if (known != peers_.end() && known->second.prefix != from) {
+    // An instance id belongs to the participant that announced it first.
+    log_.warn("join for {} from participant {}, but it joined from {}: ignored", j.instance_id(), from,
+              known->second.prefix);
+    return;
+  }
+  Peer& p = peers_[j.instance_id()];
+  const bool is_new = p.instance_id.empty();
+  p.instance_id = j.instance_id();
+  p.role = j.role();
+  p.host = j.host();
+  p.pid = j.pid();
+  p.requested_slot = j.requested_slot();
+  p.idle = j.idle();
+  p.prefix = from;
+  log_.trace("join sample from {}", p.prefix);
+  if (is_new) {
+    p.join_order = next_order_++;
+    log_.info("{} joined: {} (host {}, pid {}{})", j.role() == wire::ROLE_AGENT ? "agent" : "monitor",
+              p.instance_id, p.host, p.pid,
+              p.requested_slot >= 0 ? ", slot " + std::to_string(p.requested_slot) : "");
+  }
+  by_handle_[instance] = p.instance_id;
+}
+
+void Admission::OnLeft(const std::string& instance) {
+  auto it = by_handle_.find(instance);
+  if (it == by_handle_.end()) return;
+  log_.info("{} left", it->second);
+  peers_.erase(it->second);
+  by_handle_.erase(it);
 }
 
 std::vector<Peer> Admission::Ready(wire::Role role,

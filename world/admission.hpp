@@ -34,6 +34,11 @@ class Admission {
   // Takes the join samples; a peer whose join instance lost its writer (the
   // process left or its lease expired) is forgotten.
   void Update(dds::JoinReader& reader);
+  // The two things Update does per sample, without DDS (unit-tested):
+  // a join sample sent by participant `from` on join instance `instance`
+  // (an opaque key), and the end of join instance `instance`.
+  void OnJoin(const wire::Join& join, const std::string& from, const std::string& instance);
+  void OnLeft(const std::string& instance);
 
   // Peers of `role` that are idle and for which `reachable(prefix)` holds,
   // in join order.

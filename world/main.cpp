@@ -1,15 +1,13 @@
 // uavsim-world: the clock of a distributed run. See world_node.hpp.
-// Exit codes: 0 run(s) completed (collisions are an outcome), 1 error,
-// 2 usage or configuration error (before any participant exists),
-// 4 not enough agents joined in time, 5 a run could not start, 130 signal.
+// Exit codes (dds/exit_codes.hpp): 0 run(s) completed (collisions are an
+// outcome), 1 error, 2 usage or configuration error (before any participant
+// exists), 4 not enough agents joined in time, 5 a run could not start, 130 signal.
 #include <cstdio>
-#include <exception>
 #include <optional>
 
 #include <CLI/CLI.hpp>
 
-#include "dds/dds_error.hpp"
-
+#include "dds/node.hpp"
 #include "loader/scenario_loader.hpp"
 #include "world/world_node.hpp"
 
@@ -21,7 +19,6 @@ int main(int argc, char** argv) {
   std::optional<std::uint32_t> agents;
   std::string mode = "fast";
   CLI::App app{"uavsim-world: runs a scenario in lockstep with uavsim-agent processes over DDS"};
-  app.failure_message(CLI::FailureMessage::help);
   uavsim::dds::AddNodeOptions(app, options.node);
   app.add_option("scenario", scenario_path, "scenario YAML file")->required();  // the loader checks it
   app.add_option("--seed", seed, "run seed (default: the scenario's seed)")->check(CLI::NonNegativeNumber);
@@ -42,38 +39,25 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--keep-agents", options.keep_agents, "do not send the shutdown command at exit");
   app.add_flag("--progress", options.progress, "print 'progress STEP TOTAL' lines on stdout");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return e.get_exit_code() == 0 ? 0 : 2;
-  }
-  options.realtime = mode == "realtime";
-
-  uavsim::core::Scenario scenario;
-  try {
-    scenario = uavsim::loader::LoadScenarioFile(scenario_path);
-  } catch (const uavsim::loader::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
-  const auto count = static_cast<std::uint32_t>(scenario.agents.size());
-  options.agents = agents.value_or(count);
-  if (options.agents > count) {
-    std::fprintf(stderr, "%s: --agents %u but the scenario has %u agents\n", scenario_path.c_str(),
-                 options.agents, count);
-    return 2;
-  }
-  scenario.agents.resize(options.agents);
-  options.seed = seed.value_or(scenario.default_seed);
-  try {
+  return uavsim::dds::RunNodeMain("uavsim-world", app, argc, argv, [&] {
+    options.realtime = mode == "realtime";
+    uavsim::core::Scenario scenario;
+    try {
+      scenario = uavsim::loader::LoadScenarioFile(scenario_path);
+    } catch (const uavsim::loader::ConfigError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return uavsim::dds::kExitUsage;
+    }
+    const auto count = static_cast<std::uint32_t>(scenario.agents.size());
+    options.agents = agents.value_or(count);
+    if (options.agents > count) {
+      std::fprintf(stderr, "%s: --agents %u but the scenario has %u agents\n", scenario_path.c_str(),
+                   options.agents, count);
+      return uavsim::dds::kExitUsage;
+    }
+    scenario.agents.resize(options.agents);
+    options.seed = seed.value_or(scenario.default_seed);
     uavsim::world::WorldNode node(std::move(scenario), options);
     return node.Run();
-  } catch (const uavsim::dds::ProfileError& e) {
-    std::fprintf(stderr, "uavsim-world: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "uavsim-world: %s\n", e.what());
-    return uavsim::world::kExitError;
-  }
+  });
 }

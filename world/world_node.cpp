@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/hex.hpp"
 #include "core/simulator.hpp"
 #include "dds/conversions.hpp"
 #include "dds/guid.hpp"
@@ -13,8 +14,15 @@ namespace uavsim::world {
 
 namespace {
 
-std::chrono::steady_clock::duration Seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+using dds::Seconds;
+
+// Deadlines grow with the loss rate (liveliness and repairs take longer).
+WorldOptions Scaled(WorldOptions o) {
+  if (const double f = dds::LossTimeoutScale(o.node.loss_percent); f > 1.0) {
+    o.lost_deadline_s *= f;
+    o.start_timeout_s *= f;
+  }
+  return o;
 }
 
 }  // namespace
@@ -22,26 +30,21 @@ std::chrono::steady_clock::duration Seconds(double s) {
 WorldNode::WorldNode(core::Scenario scenario, WorldOptions options)
     : scenario_(std::move(scenario)),
       scenario_yaml_(loader::ScenarioToYaml(scenario_)),
-      options_(std::move(options)),
-      log_(dds::MakeLogger("world", options_.node.log_level)),
-      admission_(*log_) {
-  if (const double f = dds::LossTimeoutScale(options_.node.loss_percent); f > 1.0) {
-    options_.lost_deadline_s *= f;
-    options_.start_timeout_s *= f;
+      options_(Scaled(std::move(options))),
+      node_(options_.node, "world"),
+      admission_(node_.log()) {
+  if (const double f = node_.loss_scale(); f > 1.0) {
     log().info("{} % loss: deadlines scaled by {:.2f} (agent lost after {:.1f} s, start {:.1f} s)",
                options_.node.loss_percent, f, options_.lost_deadline_s, options_.start_timeout_s);
   }
-  stop_ = std::make_unique<dds::StopSignal>(wakeup_);
-  const std::string profiles = dds::ResolveProfilesPath(options_.node.profiles);
-  dds::LoadProfiles(profiles);
-  log().debug("profiles {}", profiles);
-  participant_ = std::make_unique<dds::Participant>(options_.node, "world", *log_);
-  assign_writer_ = std::make_unique<dds::AssignWriter>(*participant_, dds::kAssignTopic, &wakeup_);
-  tick_writer_ = std::make_unique<dds::TickWriter>(*participant_, dds::kTickTopic, &wakeup_);
-  event_writer_ = std::make_unique<dds::EventWriter>(*participant_, dds::kEventTopic, &wakeup_);
-  outcome_writer_ = std::make_unique<dds::OutcomeWriter>(*participant_, dds::kOutcomeTopic, &wakeup_);
-  state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);
-  join_reader_ = std::make_unique<dds::JoinReader>(*participant_, dds::kJoinTopic, &wakeup_);
+  dds::Participant& p = node_.participant();
+  dds::Wakeup* w = &node_.wakeup();
+  assign_writer_ = std::make_unique<dds::AssignWriter>(p, dds::kAssignTopic, w);
+  tick_writer_ = std::make_unique<dds::TickWriter>(p, dds::kTickTopic, w);
+  event_writer_ = std::make_unique<dds::EventWriter>(p, dds::kEventTopic, w);
+  outcome_writer_ = std::make_unique<dds::OutcomeWriter>(p, dds::kOutcomeTopic, w);
+  state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w);
+  join_reader_ = std::make_unique<dds::JoinReader>(p, dds::kJoinTopic, w);
 }
 
 WorldNode::~WorldNode() = default;
@@ -64,9 +67,9 @@ bool WorldNode::WaitForPeers(std::vector<Peer>& agents) {
       agents.resize(options_.agents);
       return true;
     }
-    if (stop_->requested() || Clock::now() >= deadline) {
+    if (stop().requested() || Clock::now() >= deadline) {
       log().error("{}: {} of {} agents joined and ready ({} announced), {} of {} monitors",
-                  stop_->requested() ? "interrupted" : "join timeout after " + std::to_string(options_.join_timeout_s) + " s",
+                  stop().requested() ? "interrupted" : "join timeout after " + std::to_string(options_.join_timeout_s) + " s",
                   agents.size(), options_.agents, admission_.Count(wire::ROLE_AGENT), monitors.size(),
                   options_.monitors);
       std::printf("join-failed agents=%zu/%u monitors=%zu/%u\n", agents.size(), options_.agents, monitors.size(),
@@ -74,7 +77,7 @@ bool WorldNode::WaitForPeers(std::vector<Peer>& agents) {
       std::fflush(stdout);
       return false;
     }
-    wakeup_.WaitUntil(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
+    wakeup().WaitUntil(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
   }
 }
 
@@ -82,11 +85,11 @@ int WorldNode::Run() {
   log().info("scenario '{}': {} agents, dt {} s, {} steps at most; waiting for {} agents and {} monitors on domain {}",
              scenario_.name, scenario_.agents.size(), scenario_.dt_s, scenario_.StepCount(), options_.agents,
              options_.monitors, options_.node.domain_id);
-  int rc = kExitOk;
-  for (std::uint32_t r = 0; r < options_.runs && rc == kExitOk; ++r) {
+  int rc = dds::kExitOk;
+  for (std::uint32_t r = 0; r < options_.runs && rc == dds::kExitOk; ++r) {
     std::vector<Peer> agents;
     if (!WaitForPeers(agents)) {
-      rc = stop_->requested() ? kExitInterrupted : kExitJoinTimeout;
+      rc = stop().requested() ? dds::kExitInterrupted : dds::kExitJoinTimeout;
       break;
     }
     rc = RunOnce(options_.seed + r, agents);
@@ -136,11 +139,9 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
       // Slot k's states come only from the participant assigned slot k.
       if (!bad && source != slot_prefix_[s.agent_id()]) bad = dds::Reject::kForeignWriter;
       if (bad) {
-        if (run_rejects_.Count(*bad, source)) {
-          log().warn("rejected a state sample from {} ({}: agent {}, run {:016x}, step {}; expected step {}); "
-                     "further rejects from it are counted, not logged",
-                     source, dds::ToString(*bad), s.agent_id(), s.run_id(), s.step(), step);
-        }
+        node_.Reject(run_rejects_, *bad, source, "state", "",
+                     fmt::format(": agent {}, run {}, step {}; expected step {}", s.agent_id(),
+                                 core::Hex16(s.run_id()), s.step(), step));
         return;
       }
       if (have[s.agent_id()] || std::find(expect.begin(), expect.end(), s.agent_id()) == expect.end()) return;
@@ -150,7 +151,7 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
       --remaining;
     });
     if (remaining == 0) break;
-    if (stop_->requested()) return false;
+    if (stop().requested()) return false;
     // A participant that left, or whose writer lost liveliness, will not answer.
     bool gone = false;
     for (std::uint32_t id : expect) {
@@ -168,7 +169,7 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
     // not one per sample), a match/liveliness change, or the deadline.
     state_reader_->WakeWhenUnread(remaining);
     if (state_reader_->unread() >= remaining) continue;
-    wakeup_.WaitUntil(deadline);
+    wakeup().WaitUntil(deadline);
   }
   state_reader_->WakeWhenUnread(dds::StateReader::kNeverWake);  // until the next Collect
   return true;
@@ -185,22 +186,20 @@ void WorldNode::Progress(std::uint64_t k, bool force) {
 }
 
 void WorldNode::Shutdown() {
-  using namespace std::chrono_literals;
   // Interrupted: the launcher's grace period is short; do not spend it here.
-  const eprosima::fastrtps::Duration_t wait =
-      stop_->requested() ? eprosima::fastrtps::Duration_t{0, 500000000} : eprosima::fastrtps::Duration_t{2, 0};
+  const double wait_s = stop().requested() ? 0.5 : 2.0;
   // Let monitors and agents receive everything before the participant goes.
   const auto t0 = Clock::now();
-  const auto rc_e = event_writer_->get()->wait_for_acknowledgments(wait);
+  const bool events_acked = event_writer_->WaitForAcknowledgments(wait_s);
   // Fast DDS 2.9 reports TRANSIENT_LOCAL writers as never fully acknowledged
   // here (measured), so this wait is short and only best effort.
-  const auto rc_o = outcome_writer_->get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t{0, 300000000});
-  log().debug("acknowledgments: events {}, outcome {} after {:.3f} s", dds::ReturnCodeName(rc_e),
-              dds::ReturnCodeName(rc_o), std::chrono::duration<double>(Clock::now() - t0).count());
+  const bool outcome_acked = outcome_writer_->WaitForAcknowledgments(0.3);
+  log().debug("acknowledgments: events {}, outcome {} after {:.3f} s", events_acked ? "all" : "not all",
+              outcome_acked ? "all" : "not all", std::chrono::duration<double>(Clock::now() - t0).count());
   if (!options_.keep_agents) {
     PublishTick(0, 0, 0.0, {}, wire::TICK_SHUTDOWN);
-    if (tick_writer_->get()->wait_for_acknowledgments(wait) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      log().warn("shutdown command not acknowledged by every reader within 2 s");
+    if (!tick_writer_->WaitForAcknowledgments(wait_s)) {
+      log().warn("shutdown command not acknowledged by every reader within {} s", wait_s);
     }
   }
 }

@@ -16,7 +16,7 @@
 
 #include "core/run_tracker.hpp"
 #include "core/scenario.hpp"
-#include "dds/node_support.hpp"
+#include "dds/node.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
 #include "world/admission.hpp"
@@ -39,25 +39,20 @@ struct WorldOptions {
   bool progress = false;           // "progress K TOTAL" lines on stdout
 };
 
-// Exit codes of Run().
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitError = 1;
-inline constexpr int kExitJoinTimeout = 4;
-inline constexpr int kExitStartFailed = 5;
-inline constexpr int kExitInterrupted = 130;
-
 class WorldNode {
  public:
   // `scenario` is validated and already cut to options.agents agents.
   WorldNode(core::Scenario scenario, WorldOptions options);
   ~WorldNode();
+  // Exit codes (dds/exit_codes.hpp): kExitOk when every run completed
+  // (collisions are an outcome), kExitJoinTimeout, kExitStartFailed, kExitInterrupted.
   int Run();
 
  private:
   using Clock = std::chrono::steady_clock;
   bool WaitForPeers(std::vector<Peer>& agents);
   bool Reachable(const std::string& prefix, bool agent) const;
-  // One run; returns an exit code (kExitOk when it completed).
+  // One run; returns an exit code (dds::kExitOk when it completed).
   int RunOnce(std::uint64_t seed, const std::vector<Peer>& agents);
   // Waits for the states `step` of `expect` (agent ids); fills `got`. Ids
   // silent past `deadline` (or whose participant is gone) come back in
@@ -70,15 +65,14 @@ class WorldNode {
   void PublishEvents(std::uint64_t run_id, const std::vector<core::Event>& events);
   void Progress(std::uint64_t k, bool force);
   void Shutdown();
-  spdlog::logger& log() { return *log_; }
+  spdlog::logger& log() { return node_.log(); }
+  const dds::StopSignal& stop() const { return node_.stop(); }
+  dds::Wakeup& wakeup() { return node_.wakeup(); }
 
   core::Scenario scenario_;
   std::string scenario_yaml_;
   WorldOptions options_;
-  std::shared_ptr<spdlog::logger> log_;
-  dds::Wakeup wakeup_;
-  std::unique_ptr<dds::StopSignal> stop_;
-  std::unique_ptr<dds::Participant> participant_;
+  dds::Node node_;
   std::unique_ptr<dds::AssignWriter> assign_writer_;
   std::unique_ptr<dds::TickWriter> tick_writer_;
   std::unique_ptr<dds::EventWriter> event_writer_;

@@ -12,9 +12,7 @@ namespace uavsim::world {
 
 namespace {
 
-std::chrono::steady_clock::duration Secs(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
-}
+using dds::Seconds;
 
 std::uint64_t NewRunId() {
   std::random_device rd;
@@ -64,7 +62,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
   // bit for bit (same scenario text, same seed).
   std::vector<std::uint32_t> all(n);
   for (std::uint32_t i = 0; i < n; ++i) all[i] = i;
-  if (!Collect(run_id, 0, all, Clock::now() + Secs(options_.start_timeout_s), got, missing, compute_s)) {
+  if (!Collect(run_id, 0, all, Clock::now() + Seconds(options_.start_timeout_s), got, missing, compute_s)) {
     interrupted = true;
   }
   for (const auto& s : got) {
@@ -73,7 +71,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
                   "round-trip exactly; run aborted", s.id);
       lockstep.Abort();
       PublishTick(run_id, 0, 0.0, {}, wire::TICK_END);
-      return kExitStartFailed;
+      return dds::kExitStartFailed;
     }
   }
   for (std::uint32_t id : missing) {
@@ -89,11 +87,11 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
     const std::uint64_t k = lockstep.step();
     const std::vector<std::uint32_t> active = lockstep.Active();
     if (options_.realtime) {
-      const auto due = wall_start + Secs(static_cast<double>(k) * tick_period_s);
-      while (Clock::now() < due && !stop_->requested()) wakeup_.WaitUntil(due);
+      const auto due = wall_start + Seconds(static_cast<double>(k) * tick_period_s);
+      while (Clock::now() < due && !stop().requested()) wakeup().WaitUntil(due);
     }
     PublishTick(run_id, k, lockstep.time_s(), active, wire::TICK_STEP);
-    if (!Collect(run_id, k + 1, active, Clock::now() + Secs(options_.lost_deadline_s), got, missing, compute_s)) {
+    if (!Collect(run_id, k + 1, active, Clock::now() + Seconds(options_.lost_deadline_s), got, missing, compute_s)) {
       interrupted = true;
       break;
     }
@@ -112,7 +110,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
     Progress(lockstep.step(), false);
   }
   if (interrupted) {
-    log().warn("interrupted by signal {}: aborting the run", stop_->signal());
+    log().warn("interrupted by signal {}: aborting the run", stop().signal());
     lockstep.Abort();
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -140,7 +138,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
               outcome.waypoints_reached, outcome.waypoints_total, lost, core::ToString(outcome.end_reason),
               outcome.state_hash, wall_s, steps_per_s, static_cast<unsigned long long>(run_rejects_.total()));
   std::fflush(stdout);
-  return interrupted ? kExitInterrupted : kExitOk;
+  return interrupted ? dds::kExitInterrupted : dds::kExitOk;
 }
 
 }  // namespace uavsim::world

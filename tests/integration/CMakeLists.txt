@@ -70,17 +70,3 @@ if(TARGET uavsim)
   set_tests_properties(dds_record_monitor_killed PROPERTIES TIMEOUT 150 LABELS integration)
 endif()
 
-# The DDS boundary without a network (conversions, validation, profiles,
-# monitor JSON, /dev/shm cleaner): fast, no processes.
-add_executable(dds_boundary_test
-  dds_boundary_test.cpp
-  process_harness.cpp
-  ${PROJECT_SOURCE_DIR}/monitor/file_recorder.cpp
-)
-target_link_libraries(dds_boundary_test PRIVATE uavsim_dds uavsim_launch uavsim_core GTest::gtest_main
-  uavsim_warnings)
-target_compile_definitions(dds_boundary_test PRIVATE
-  UAVSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-  UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  UAVSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
-gtest_discover_tests(dds_boundary_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS dds)

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/hex.hpp"
 #include "core/run_tracker.hpp"
 
 namespace uavsim::itest {
@@ -133,11 +134,7 @@ bool Nodes::WaitAll(double timeout_s) {
   return true;
 }
 
-std::string Hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
+std::string Hex(std::uint64_t v) { return core::Hex16(v); }
 
 long SeparationCsvLines(const core::Scenario& scenario, const core::RunResult& reference) {
   long lines = 1;  // the header

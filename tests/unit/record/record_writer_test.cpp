@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/hex.hpp"
 #include "core/run_tracker.hpp"
 #include "loader/scenario_loader.hpp"
 #include "record/record_reader.hpp"
@@ -75,9 +76,7 @@ TEST(RecordWriter, InProcessRunRoundTripsExactly) {
   ASSERT_TRUE(run.outcome);
   EXPECT_EQ(run.outcome->steps, result.outcome.steps);
   EXPECT_EQ(run.outcome->end_reason, "all_arrived");
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(result.outcome.state_hash));
-  EXPECT_EQ(run.outcome->state_hash, hex);
+  EXPECT_EQ(run.outcome->state_hash, core::Hex16(result.outcome.state_hash));
   EXPECT_EQ(r.HashOfStates(id), result.outcome.state_hash);  // every double stored bit for bit
   EXPECT_EQ(r.Steps(id).size(), result.outcome.steps + 1);
   ASSERT_EQ(r.Events(id).size(), result.events.size());

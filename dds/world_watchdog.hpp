@@ -1,0 +1,64 @@
+// The one rule by which an agent or a monitor decides that the world is
+// gone (no DDS here, so it is unit-tested on its own):
+//  - the world is the participant that assigned the current run: its GUID
+//    prefix is pinned by Pin(); ticks and the shutdown command count only
+//    from it (FromWorld), any writer before the first assignment;
+//  - in a run, no valid tick for world_timeout_s (start_timeout_s before the
+//    run's first tick: the world's start phase) means the world is lost;
+//  - once the pinned world's tick writer was seen matched and alive, it
+//    being unmatched or not alive any more means the world left.
+// The node feeds it the tick reader's view of the pinned prefix (Check).
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace uavsim::dds {
+
+class WorldWatchdog {
+ public:
+  using Clock = std::chrono::steady_clock;
+  enum class Verdict {
+    kFine,
+    kSilent,  // in a run and no tick for limit_s()
+    kGone,    // the pinned world's tick writer was alive and is not any more
+  };
+
+  WorldWatchdog(double world_timeout_s, double start_timeout_s)
+      : world_timeout_s_(world_timeout_s), start_timeout_s_(start_timeout_s) {}
+
+  // The participant that assigned the run (its GUID prefix text).
+  void Pin(const std::string& prefix) { pinned_ = prefix; }
+  const std::string& pinned() const { return pinned_; }
+  // True for samples of the pinned world, and for any source before a world is pinned.
+  bool FromWorld(const std::string& source) const { return pinned_.empty() || source == pinned_; }
+  // Forgets the world (an agent staying up for the next one, --persist).
+  void Forget();
+
+  // A run began at `now` (or its deadline restarts, e.g. when the agent
+  // published its state 0): the start timeout applies until a tick comes.
+  void RunStarted(Clock::time_point now);
+  void RestartTimer(Clock::time_point now) { last_tick_at_ = now; }
+  void RunEnded() { in_run_ = false; }
+  bool in_run() const { return in_run_; }
+  // A valid tick of the pinned world came at `now`.
+  void Ticked(Clock::time_point now);
+  bool ticked() const { return ticked_; }
+  // The silence allowed now: world_timeout_s once the run ticked, else start_timeout_s.
+  double limit_s() const { return ticked_ ? world_timeout_s_ : start_timeout_s_; }
+
+  // `world_matched`: the tick reader is matched with the pinned prefix
+  // (false when nothing is pinned); `alive_writers`: its live tick writers.
+  Verdict Check(Clock::time_point now, bool world_matched, int alive_writers);
+
+ private:
+  double world_timeout_s_;
+  double start_timeout_s_;
+  std::string pinned_;
+  bool in_run_ = false;
+  bool ticked_ = false;
+  bool seen_alive_ = false;
+  Clock::time_point last_tick_at_{};
+};
+
+}  // namespace uavsim::dds

@@ -1,0 +1,81 @@
+// dds/world_watchdog: the one rule by which an agent or a monitor decides
+// the world is gone (pinned prefix, silence in a run, writer gone).
+#include "dds/world_watchdog.hpp"
+
+#include <gtest/gtest.h>
+
+namespace uavsim::dds {
+namespace {
+
+using Verdict = WorldWatchdog::Verdict;
+using Clock = WorldWatchdog::Clock;
+using std::chrono::milliseconds;
+
+const Clock::time_point t0 = Clock::time_point() + std::chrono::hours(1);
+
+TEST(WorldWatchdog, BeforeAnAssignmentAnySourceIsTheWorldAndNothingIsLost) {
+  WorldWatchdog w(3.0, 12.0);
+  EXPECT_TRUE(w.FromWorld("aa"));
+  EXPECT_TRUE(w.FromWorld("bb"));
+  // Not pinned: a tick writer coming and going (a rogue, another run's world) is not "the world".
+  EXPECT_EQ(w.Check(t0, true, 1), Verdict::kFine);
+  EXPECT_EQ(w.Check(t0 + milliseconds(100), false, 0), Verdict::kFine);
+  EXPECT_EQ(w.Check(t0 + std::chrono::hours(1), false, 0), Verdict::kFine) << "no run: no silence deadline";
+}
+
+TEST(WorldWatchdog, PinnedWorldOnly) {
+  WorldWatchdog w(3.0, 12.0);
+  w.Pin("aa");
+  EXPECT_TRUE(w.FromWorld("aa"));
+  EXPECT_FALSE(w.FromWorld("bb"));
+  w.Forget();
+  EXPECT_TRUE(w.FromWorld("bb"));
+  EXPECT_EQ(w.pinned(), "");
+}
+
+TEST(WorldWatchdog, StartTimeoutUntilTheFirstTickThenWorldTimeout) {
+  WorldWatchdog w(3.0, 12.0);
+  w.Pin("aa");
+  w.RunStarted(t0);
+  EXPECT_DOUBLE_EQ(w.limit_s(), 12.0);
+  EXPECT_EQ(w.Check(t0 + milliseconds(11900), true, 1), Verdict::kFine);
+  EXPECT_EQ(w.Check(t0 + milliseconds(12100), true, 1), Verdict::kSilent);
+  w.Ticked(t0 + milliseconds(12100));
+  EXPECT_DOUBLE_EQ(w.limit_s(), 3.0);
+  EXPECT_EQ(w.Check(t0 + milliseconds(15000), true, 1), Verdict::kFine);
+  EXPECT_EQ(w.Check(t0 + milliseconds(15200), true, 1), Verdict::kSilent);
+  // A restarted timer (the agent published its state 0) keeps the limit.
+  w.RestartTimer(t0 + milliseconds(15200));
+  EXPECT_EQ(w.Check(t0 + milliseconds(18000), true, 1), Verdict::kFine);
+  w.RunEnded();
+  EXPECT_EQ(w.Check(t0 + std::chrono::hours(2), true, 1), Verdict::kFine) << "between runs: no deadline";
+  w.RunStarted(t0 + std::chrono::hours(2));
+  EXPECT_DOUBLE_EQ(w.limit_s(), 12.0) << "a new run starts with the start timeout";
+}
+
+TEST(WorldWatchdog, ThePinnedWritersLeavingIsLostOnlyOnceItWasSeenAlive) {
+  WorldWatchdog w(3.0, 12.0);
+  w.Pin("aa");
+  EXPECT_EQ(w.Check(t0, false, 0), Verdict::kFine) << "not matched yet";
+  EXPECT_EQ(w.Check(t0, true, 0), Verdict::kFine) << "matched, liveliness not asserted yet";
+  EXPECT_EQ(w.Check(t0, true, 1), Verdict::kFine);
+  EXPECT_EQ(w.Check(t0, true, 0), Verdict::kGone) << "liveliness lost";
+  WorldWatchdog u(3.0, 12.0);
+  u.Pin("aa");
+  EXPECT_EQ(u.Check(t0, true, 2), Verdict::kFine);
+  EXPECT_EQ(u.Check(t0, false, 1), Verdict::kGone) << "unmatched (another writer alive does not count)";
+}
+
+TEST(WorldWatchdog, ForgettingTheWorldForgetsThatItWasSeen) {
+  WorldWatchdog w(3.0, 12.0);
+  w.Pin("aa");
+  EXPECT_EQ(w.Check(t0, true, 1), Verdict::kFine);
+  EXPECT_EQ(w.Check(t0, false, 0), Verdict::kGone);
+  w.Forget();  // --persist: wait for the next world
+  EXPECT_EQ(w.Check(t0, false, 0), Verdict::kFine);
+  w.Pin("bb");
+  EXPECT_EQ(w.Check(t0, false, 0), Verdict::kFine) << "the new world was not seen yet";
+}
+
+}  // namespace
+}  // namespace uavsim::dds
