@@ -4,7 +4,6 @@ target_link_libraries(uavsim_cli_common PUBLIC uavsim_core PRIVATE uavsim_warnin
 # The run record's commands: run --record, check, report, export.
 add_library(uavsim_cli_record STATIC
   run_recorder.cpp
-  checks_loader.cpp
   checks.cpp
   check_command.cpp
   report_command.cpp

@@ -22,7 +22,7 @@ struct Options {
 int Run(const Options& opt) {
   try {
     // The checks file first: a bad one is reported even without a record.
-    const Checks checks = LoadChecksFile(opt.checks);
+    const loader::Checks checks = loader::LoadChecksFile(opt.checks);
     const record::RecordReader reader(opt.record);
     std::vector<std::int64_t> ids;
     if (opt.run) {

@@ -15,13 +15,13 @@ std::string Fmt(const char* fmt, double v) {
   return buf;
 }
 
-void CheckClearance(const Checks& checks, const record::RecordReader& reader, const record::RunRow& run,
+void CheckClearance(const loader::Checks& checks, const record::RecordReader& reader, const record::RunRow& run,
                     std::vector<CheckResult>& out) {
   const std::vector<record::AgentRow> agents = reader.Agents(run.run_id);
   const std::vector<core::PairSeparation> pairs = reader.Pairs(run.run_id);
   const auto name = [&](std::uint32_t id) { return id < agents.size() ? agents[id].name : std::to_string(id); };
   std::vector<bool> named(pairs.size(), false);
-  for (const PairClearance& want : checks.min_clearance_pairs) {
+  for (const loader::PairClearance& want : checks.min_clearance_pairs) {
     std::size_t found = pairs.size();
     std::string known;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -77,7 +77,7 @@ CheckResult CheckWaypoints(double by_s, const record::RecordReader& reader, cons
   return r;
 }
 
-void CheckRun(const Checks& checks, const record::RecordReader& reader, const record::RunRow& run,
+void CheckRun(const loader::Checks& checks, const record::RecordReader& reader, const record::RunRow& run,
               std::vector<CheckResult>& out) {
   const std::int64_t id = run.run_id;
   out.push_back({id, "complete", run.status == "complete", "status " + run.status});
@@ -144,7 +144,7 @@ void CheckRun(const Checks& checks, const record::RecordReader& reader, const re
 
 }  // namespace
 
-std::vector<CheckResult> EvaluateChecks(const Checks& checks, const record::RecordReader& reader,
+std::vector<CheckResult> EvaluateChecks(const loader::Checks& checks, const record::RecordReader& reader,
                                         const std::vector<std::int64_t>& run_ids) {
   std::vector<CheckResult> out;
   std::uint64_t collided = 0;

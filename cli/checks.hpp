@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/checks_loader.hpp"
+#include "loader/checks_loader.hpp"
 #include "record/record_reader.hpp"
 
 namespace uavsim::cli {
@@ -26,7 +26,7 @@ struct CheckResult {
   std::string measured;     // the measured value against the expectation
 };
 
-std::vector<CheckResult> EvaluateChecks(const Checks& checks, const record::RecordReader& reader,
+std::vector<CheckResult> EvaluateChecks(const loader::Checks& checks, const record::RecordReader& reader,
                                         const std::vector<std::int64_t>& run_ids);
 
 }  // namespace uavsim::cli

@@ -21,7 +21,8 @@ uavsim_unit_test(core_simulator_test unit/core/simulator_test.cpp)
 target_link_libraries(core_simulator_test PRIVATE uavsim_loader)
 target_compile_definitions(core_simulator_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-uavsim_unit_test(loader_scenario_loader_test unit/loader/scenario_loader_test.cpp)
+uavsim_unit_test(loader_scenario_loader_test unit/loader/scenario_loader_test.cpp unit/loader/checks_loader_test.cpp
+  unit/loader/config_error_test.cpp)
 target_link_libraries(loader_scenario_loader_test PRIVATE uavsim_loader)
 target_compile_definitions(loader_scenario_loader_test PRIVATE
   UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -30,7 +31,7 @@ target_compile_definitions(loader_scenario_loader_test PRIVATE
 uavsim_unit_test(record_writer_test unit/record/record_writer_test.cpp)
 target_link_libraries(record_writer_test PRIVATE uavsim_record uavsim_loader SQLite::SQLite3)
 target_compile_definitions(record_writer_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-uavsim_unit_test(cli_checks_test unit/cli/checks_loader_test.cpp unit/cli/checks_test.cpp)
+uavsim_unit_test(cli_checks_test unit/cli/checks_test.cpp)
 target_link_libraries(cli_checks_test PRIVATE uavsim_cli_record uavsim_loader)
 target_compile_definitions(cli_checks_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(integration_record)

@@ -221,7 +221,7 @@ std::vector<Case> ScenarioCases() {
 std::vector<Case> ChecksCases() {
   return {
       {"checks/yaml_syntax.yaml", "3:1: (yaml): syntax error: end of map flow not found"},
-      {"checks/empty_file.yaml", "1:1: (document): must be one YAML document (got 0)"},
+      {"checks/empty_file.yaml", "1:1: (document): must be a mapping (got an empty document)"},
       {"checks/no_checks.yaml", "1:1: (document): must hold at least one check"},
       {"checks/unknown_key.yaml", "2:1: min_clearence_m: unknown key, expected one of: no_collision,"},
       {"checks/duplicate_key.yaml", "2:1: no_collision: duplicate key"},

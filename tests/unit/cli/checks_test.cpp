@@ -60,7 +60,7 @@ const CheckResult& Find(const std::vector<CheckResult>& rs, std::int64_t run, co
 
 TEST(Checks, PassAndFailWithMeasuredValues) {
   const record::RecordReader r(MakeRecord());
-  const Checks c = LoadChecksText(
+  const loader::Checks c = loader::LoadChecksText(
       "no_collision: true\nmin_clearance_m: {A2-A1: 90, default: 1}\nwaypoints_reached_by_s: 22\n"
       "end_reason: all_arrived\nmax_compute_us_per_step: 12.5\nmax_collided_runs: 0\n",
       "c.yaml");
@@ -87,7 +87,7 @@ TEST(Checks, PassAndFailWithMeasuredValues) {
 
 TEST(Checks, StateHashAndIncompleteRunsFail) {
   const record::RecordReader r(MakeRecord());
-  const Checks c = LoadChecksText("state_hash: \"0123456789abcdef\"\nno_collision: true\n", "c.yaml");
+  const loader::Checks c = loader::LoadChecksText("state_hash: \"0123456789abcdef\"\nno_collision: true\n", "c.yaml");
   const std::vector<CheckResult> rs = EvaluateChecks(c, r, {1, 3});
   EXPECT_FALSE(Find(rs, 1, "state_hash").pass);
   EXPECT_EQ(Find(rs, 1, "state_hash").measured.substr(16), ", want 0123456789abcdef");
@@ -100,7 +100,7 @@ TEST(Checks, StateHashAndIncompleteRunsFail) {
 
 TEST(Checks, APairNoRunHasIsBadInputNamingTheFilePosition) {
   const record::RecordReader r(MakeRecord());
-  const Checks c = LoadChecksText("min_clearance_m:\n  A1-A9: 3\n", "c.yaml");
+  const loader::Checks c = loader::LoadChecksText("min_clearance_m:\n  A1-A9: 3\n", "c.yaml");
   try {
     EvaluateChecks(c, r, {1});
     FAIL() << "accepted";

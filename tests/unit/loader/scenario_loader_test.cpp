@@ -2,11 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <type_traits>
+#include <utility>
 #include <limits>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -23,6 +30,35 @@ using core::Scenario;
 std::string SourcePath(const std::string& relative) {
   return std::string(UAVSIM_SOURCE_DIR) + "/" + relative;
 }
+
+// How many members a flat aggregate has: the largest N for which T{x1..xN}
+// compiles, with xi convertible to anything. Guards the comparisons below:
+// a member added to a config struct must be compared here too.
+struct AnyMember {
+  template <typename T>
+  operator T() const;  // NOLINT: implicit on purpose (declared, never defined)
+};
+template <typename T, typename Seq, typename = void>
+struct BraceInitializable : std::false_type {};
+template <typename T, std::size_t... I>
+struct BraceInitializable<T, std::index_sequence<I...>, std::void_t<decltype(T{(void(I), AnyMember{})...})>>
+    : std::true_type {};
+template <typename T, std::size_t N = 0>
+constexpr std::size_t MemberCount() {
+  if constexpr (BraceInitializable<T, std::make_index_sequence<N + 1>>::value) {
+    return MemberCount<T, N + 1>();
+  } else {
+    return N;
+  }
+}
+// A new option key: add its comparison to ExpectAlgorithmEq (or
+// ExpectScenarioEq) and count it here; its reading and writing is one line
+// in loader/scenario_schema.cpp.
+static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
+static_assert(MemberCount<core::EstimatorConfig>() == 3, "compare the new EstimatorConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 8, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::ControlConfig>() == 7, "compare the new ControlConfig member below");
+static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 
 void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.sensor.range_m, b.sensor.range_m);
@@ -213,12 +249,49 @@ TEST(ScenarioLoader, RoundTripOfEveryPreset) {
   }
 }
 
-TEST(ScenarioLoader, RoundTripOfShippedScenarios) {
-  for (const char* file : {"s1_intersection", "s2_head_on", "s3_concentric"}) {
-    SCOPED_TRACE(file);
-    const Scenario s = LoadScenarioFile(SourcePath(std::string("config/scenarios/") + file + ".yaml"));
-    ExpectScenarioEq(LoadScenarioText(ScenarioToYaml(s), "round-trip"), s);
+// Every file in config/scenarios (whatever is added there later) loads,
+// writes, and loads back to an equal scenario, field by field; the second
+// writing is the same text as the first.
+TEST(ScenarioLoader, RoundTripOfEveryShippedScenario) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(SourcePath("config/scenarios"))) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
   }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 9u);  // s1..s3 and the swarm scenarios at least
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const Scenario s = LoadScenarioFile(file.string());
+    const std::string yaml = ScenarioToYaml(s);
+    const Scenario back = LoadScenarioText(yaml, "round-trip");
+    ExpectScenarioEq(back, s);
+    EXPECT_EQ(ScenarioToYaml(back), yaml);
+  }
+}
+
+// The writer writes every member of each option struct: the number of keys
+// under each section of the written YAML equals the struct's member count.
+TEST(ScenarioLoader, WriterWritesEveryOptionMember) {
+  const std::string yaml = ScenarioToYaml(Awkward());
+  std::map<std::string, std::size_t> keys;
+  std::string section;
+  std::istringstream in(yaml);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("  - ", 0) == 0 || line.rfind("agents:", 0) == 0) break;
+    const std::size_t indent = line.find_first_not_of(' ');
+    const std::string key = line.substr(indent, line.find(':') - indent);
+    if (line.back() == ':') {
+      section = (indent == 0 ? "" : "algorithm.") + key;
+    } else if (indent > 0) {
+      ++keys[section];
+    }
+  }
+  EXPECT_EQ(keys["algorithm.sensor"], MemberCount<core::SensorConfig>());
+  EXPECT_EQ(keys["algorithm.estimator"], MemberCount<core::EstimatorConfig>());
+  EXPECT_EQ(keys["algorithm.avoidance"], MemberCount<core::AvoidanceConfig>());
+  EXPECT_EQ(keys["algorithm.control"], MemberCount<core::ControlConfig>());
+  EXPECT_EQ(keys["perturbation"], MemberCount<core::PerturbationConfig>());
 }
 
 TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {

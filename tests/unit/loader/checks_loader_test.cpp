@@ -1,12 +1,12 @@
 // The checks-file loader: every key read, strictness errors naming
 // file:line:column and the key path, and the shipped config/checks files.
-#include "cli/checks_loader.hpp"
+#include "loader/checks_loader.hpp"
 
 #include <gtest/gtest.h>
 
 #include "loader/scenario_loader.hpp"
 
-namespace uavsim::cli {
+namespace uavsim::loader {
 namespace {
 
 std::string ErrorOf(const std::string& text) {
@@ -59,7 +59,7 @@ TEST(ChecksLoader, ErrorsNameFileLineColumnAndKeyPath) {
             "c.yaml:2:3: min_clearance_m.A1: must be 'default' or a pair of agent names 'A1-A2' (got A1)");
   EXPECT_EQ(ErrorOf("min_clearance_m: [1, 2]\n"),
             "c.yaml:1:1: min_clearance_m: must be a number (every pair) or a mapping {A1-A2: 3.0, default: 2.0} "
-            "(got a sequence)");
+            "(got [1, 2])");
   EXPECT_EQ(ErrorOf("state_hash: 12ab\n"),
             "c.yaml:1:1: state_hash: must be 16 hex digits, e.g. \"6429645d15c2606a\" (got 12ab)");
   EXPECT_EQ(ErrorOf("end_reason: arrived\n"),
@@ -70,9 +70,9 @@ TEST(ChecksLoader, ErrorsNameFileLineColumnAndKeyPath) {
   EXPECT_EQ(ErrorOf("max_collided_runs: 1.5\n"),
             "c.yaml:1:1: max_collided_runs: must be an unsigned integer (got 1.5)");
   EXPECT_EQ(ErrorOf("state_hash: a\nstate_hash: b\n"), "c.yaml:2:1: state_hash: duplicate key (got state_hash)");
-  EXPECT_EQ(ErrorOf("{}\n"), "c.yaml:1:1: (document): must hold at least one check (got a mapping)");
-  EXPECT_EQ(ErrorOf("- 1\n"), "c.yaml:1:1: (document): must be a mapping (got a sequence)");
-  EXPECT_EQ(ErrorOf(""), "c.yaml:1:1: (document): must be one YAML document (got 0)");
+  EXPECT_EQ(ErrorOf("{}\n"), "c.yaml:1:1: (document): must hold at least one check (got {})");
+  EXPECT_EQ(ErrorOf("- 1\n"), "c.yaml:1:1: (document): must be a mapping (got [1])");
+  EXPECT_EQ(ErrorOf(""), "c.yaml:1:1: (document): must be a mapping (got an empty document)");
   EXPECT_EQ(ErrorOf("a: [\n").rfind("c.yaml:", 0), 0u);
 }
 
@@ -89,4 +89,4 @@ TEST(ChecksLoader, ShippedChecksLoad) {
 }
 
 }  // namespace
-}  // namespace uavsim::cli
+}  // namespace uavsim::loader

@@ -9,8 +9,9 @@
 //   max_compute_us_per_step: 1000  # largest compute time of one agent step
 //   end_reason: all_arrived        # all_arrived | time_limit | no_active_agents | aborted
 //   max_collided_runs: 0           # over the runs checked
-// Unknown keys, wrong types and out-of-range values throw loader::ConfigError
-// with one line "file:line:column: key.path: message (got value)".
+// Unknown keys, wrong types and out-of-range values throw ConfigError with
+// one line "file:line:column: key.path: message (got value)", read with the
+// same kit and message shape as scenarios (loader/yaml_kit.hpp).
 #pragma once
 
 #include <cstdint>
@@ -18,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace uavsim::cli {
+namespace uavsim::loader {
 
 // A per-pair clearance threshold and where the file says it (for errors
 // found only against a record, e.g. a pair name no run has).
@@ -43,4 +44,4 @@ struct Checks {
 Checks LoadChecksFile(const std::string& path);
 Checks LoadChecksText(const std::string& text, const std::string& source_name);
 
-}  // namespace uavsim::cli
+}  // namespace uavsim::loader

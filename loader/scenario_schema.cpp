@@ -1,0 +1,90 @@
+// How to add an option key (say a new member of core::AvoidanceConfig):
+//  1. declare the member with its default in core/config.hpp;
+//  2. add ONE line to its table below: Real(name, member, range),
+//     Integer(name, member, lo, hi) or Choice(name, member, {values...}).
+// The reader and the writer (the effective configuration in the run record)
+// both follow the table, and tests/unit/loader/scenario_loader_test.cpp
+// fails to compile (a static_assert on the member count) until the
+// round-trip comparison there names the new member too: one more line.
+// A table's order is the order keys are written and listed in errors.
+#include "loader/scenario_schema.hpp"
+
+#include <array>
+#include <charconv>
+
+namespace uavsim::loader::schema {
+
+std::string FormatNumber(double v) {
+  std::array<char, 64> buf{};
+  const auto result = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), result.ptr);
+}
+
+const std::vector<Key<core::SensorConfig>>& SensorKeys() {
+  using S = core::SensorConfig;
+  static const std::vector<Key<S>> keys = {
+      Real("range_m", &S::range_m, Range::kPositive),
+      Real("camera_sigma_rad", &S::camera_sigma_rad, Range::kNonNegative),
+      Real("range_sigma_m", &S::range_sigma_m, Range::kNonNegative),
+      Real("airspeed_sigma_mps", &S::airspeed_sigma_mps, Range::kNonNegative),
+      Real("position_sigma_m", &S::position_sigma_m, Range::kNonNegative),
+      Real("confidence_k", &S::confidence_k, Range::kPositive),
+  };
+  return keys;
+}
+
+const std::vector<Key<core::EstimatorConfig>>& EstimatorKeys() {
+  using S = core::EstimatorConfig;
+  using M = core::VelocityEstimatorMode;
+  static const std::vector<Key<S>> keys = {
+      Choice("mode", &S::mode, {M::kPaperDifference, M::kSetMembership}),
+      Integer("window_samples", &S::window_samples, 1, 100),
+      Real("rel_accel_bound_mps2", &S::rel_accel_bound_mps2, Range::kNonNegative),
+  };
+  return keys;
+}
+
+const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
+  using S = core::AvoidanceConfig;
+  using core::AvoidanceMode;
+  using core::CorrectionForm;
+  using core::EmptyIntersectionPolicy;
+  using core::IntersectionSpace;
+  using core::ThreatTrigger;
+  static const std::vector<Key<S>> keys = {
+      Choice("mode", &S::mode, {AvoidanceMode::kOff, AvoidanceMode::kPoint, AvoidanceMode::kInterval}),
+      Choice("trigger", &S::trigger, {ThreatTrigger::kSup, ThreatTrigger::kMid, ThreatTrigger::kInf}),
+      Real("safety_factor", &S::safety_factor, Range::kNonNegative),
+      Choice("intersection_space", &S::intersection_space, {IntersectionSpace::kVector, IntersectionSpace::kAngle}),
+      Choice("empty_policy", &S::empty_policy, {EmptyIntersectionPolicy::kStop, EmptyIntersectionPolicy::kSkip}),
+      Choice("correction", &S::correction, {CorrectionForm::kLiteral, CorrectionForm::kConservative}),
+      Real("head_on_fraction", &S::head_on_fraction, Range::kNonNegative),
+      Real("tau_horizon_s", &S::tau_horizon_s, Range::kPositive),
+  };
+  return keys;
+}
+
+const std::vector<Key<core::ControlConfig>>& ControlKeys() {
+  using S = core::ControlConfig;
+  static const std::vector<Key<S>> keys = {
+      Real("kp", &S::kp, Range::kNonNegative),
+      Real("kd", &S::kd, Range::kNonNegative),
+      Real("max_roll_accel_radps2", &S::max_roll_accel_radps2, Range::kPositive),
+      Real("max_pitch_accel_radps2", &S::max_pitch_accel_radps2, Range::kPositive),
+      Real("max_yaw_accel_radps2", &S::max_yaw_accel_radps2, Range::kPositive),
+      Real("max_rate_radps", &S::max_rate_radps, Range::kPositive),
+      Real("max_pitch_rad", &S::max_pitch_rad, Range::kPositive),
+  };
+  return keys;
+}
+
+const std::vector<Key<core::PerturbationConfig>>& PerturbationKeys() {
+  using S = core::PerturbationConfig;
+  static const std::vector<Key<S>> keys = {
+      Real("position_sigma_m", &S::position_sigma_m, Range::kNonNegative),
+      Real("velocity_sigma_mps", &S::velocity_sigma_mps, Range::kNonNegative),
+  };
+  return keys;
+}
+
+}  // namespace uavsim::loader::schema
