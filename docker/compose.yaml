@@ -23,6 +23,9 @@ x-uavsim: &uavsim
   build:
     context: ..
     dockerfile: docker/Dockerfile
+    # The build stages run apt-get: on an engine started without its default
+    # bridge (dockerd --bridge=none, see README) only the host's network works.
+    network: host
   networks:
     - swarm
   ipc: private
