@@ -47,6 +47,9 @@ double NowUs() {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// The mode that keeps each scenario file's own algorithm section.
+constexpr const char* kScenarioMode = "scenario";
+
 std::vector<std::string> SplitModes(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -232,8 +235,8 @@ int Run(const Options& opt) {
     return 2;
   }
   for (const std::string& m : modes) {
-    if (!core::PresetConfig(m)) {
-      std::cerr << "uavsim montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval)\n";
+    if (m != kScenarioMode && !core::PresetConfig(m)) {
+      std::cerr << "uavsim montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval, scenario)\n";
       return 2;
     }
   }
@@ -254,8 +257,10 @@ int Run(const Options& opt) {
   for (const core::Scenario& s : scenarios) {
     for (const std::string& m : modes) {
       core::Scenario c = s;
-      c.algorithm = *core::PresetConfig(m);
-      c.algorithm.sensor = s.algorithm.sensor;  // the scenario's sensors, the mode's algorithm
+      if (m != kScenarioMode) {
+        c.algorithm = *core::PresetConfig(m);
+        c.algorithm.sensor = s.algorithm.sensor;  // the scenario's sensors, the mode's algorithm
+      }
       cells.push_back(c);
       rows.push_back({s.name, m, static_cast<std::uint32_t>(s.agents.size()), {}});
     }
@@ -342,13 +347,16 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")
+  cmd->add_option("--modes", opt->modes,
+                  "Comma-separated: off, point, interval-paper, interval, scenario (the file's own algorithm)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
             const std::vector<std::string> modes = SplitModes(value);
             if (modes.empty()) return "--modes is empty";
             for (const std::string& m : modes) {
-              if (!core::PresetConfig(m)) return "unknown mode '" + m + "' (known: off, point, interval-paper, interval)";
+              if (m != kScenarioMode && !core::PresetConfig(m)) {
+                return "unknown mode '" + m + "' (known: off, point, interval-paper, interval, scenario)";
+              }
             }
             return "";
           },

@@ -32,7 +32,8 @@ AgentController::AgentController(std::uint32_t id, AgentSpec spec, AlgorithmConf
       algorithm_(algorithm),
       dt_s_(dt_s),
       waypoint_tolerance_m_(waypoint_tolerance_m),
-      rng_(Rng::ForStream(seed, id)) {
+      rng_(Rng::ForStream(seed, id)),
+      process_rng_(Rng::ForStream(MixSeed(seed, kProcessNoiseStream), id)) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("AgentController: dt_s must be > 0");
   if (spec_.waypoints_enu_m.empty()) throw std::invalid_argument("AgentController: agent has no way-points");
 }
@@ -86,7 +87,9 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
       d.head_on = r.head_on;
       d.tau_s = r.tau_s;
       d.r_res_m = r.r_res_m;
-      if (r.conflict) {
+      const bool usable = algorithm_.avoidance.unusable_set == UnusableSet::kWholeCircle ||
+                          UsableSet(r.avoidance_m, own.attitude_rad.z(), own.attitude_rad.y());
+      if (r.conflict && usable) {
         const Interval inv = Interval(1.0) / Norm(m.relative_position_m);
         sets.push_back({out.decision.obstacles.size(), inv.IsEmpty() ? 0.0 : inv.Mid(), r.avoidance_m});
       }
@@ -121,6 +124,9 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
   out.decision.accel_cmd_radps2 = accel;
 
   out.next = Integrate(own, accel, spec_.speed_mps, dt_s_, algorithm_.control);
+  if (algorithm_.process_noise.Enabled()) {
+    AddProcessNoise(out.next, spec_.speed_mps, algorithm_.process_noise, process_rng_);  // Eq. 19's w_k
+  }
   const Eigen::Vector3d& wp = spec_.waypoints_enu_m[own.waypoint_index];
   if (SegmentPointDistance(own.position_enu_m, out.next.position_enu_m, wp) <=
       spec_.radius_m + waypoint_tolerance_m_) {

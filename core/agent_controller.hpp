@@ -75,6 +75,10 @@ class AgentController {
   double dt_s_;
   double waypoint_tolerance_m_;
   Rng rng_;
+  // Eq. 19's process noise: a stream of its own, so that the sensor noise
+  // (rng_) is the same with it on or off.
+  static constexpr std::uint64_t kProcessNoiseStream = 0x77'6b'00'19;
+  Rng process_rng_;
   std::map<std::uint32_t, VelocityEstimator> tracks_;
   bool has_prev_error_ = false;
   Eigen::Vector2d prev_error_ = Eigen::Vector2d::Zero();  // pitch, yaw

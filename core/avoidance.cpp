@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/resolution.hpp"
+
 namespace uavsim::core {
 namespace {
 
@@ -26,10 +28,83 @@ Eigen::Vector3d RightOf(const Eigen::Vector3d& v) {
   return n > 1e-9 ? Eigen::Vector3d(right / n) : Eigen::Vector3d::UnitX();
 }
 
+// Eqs. 4-11 in interval arithmetic (CorrectionForm::kLiteral), with the
+// options of docs/PAPER.md. `r` has tau, r_safe and the trigger set.
+AvoidanceResult EvaluateLiteral(const IVec3& s, const IVec3& c, const IVec3& va, AvoidanceResult r,
+                                const AvoidanceConfig& config, double horizon) {
+  const Interval tau_geom = config.negative_tau == NegativeTau::kClip
+                                ? Intersect(r.tau_s, Interval(0.0, horizon))
+                                : Intersect(r.tau_s, Interval(-std::numeric_limits<double>::infinity(), horizon));
+  if (tau_geom.IsEmpty()) return r;  // the closest approach is past: avoidance complete
+  Interval miss_norm;
+  if (config.miss_form == MissForm::kCrossProduct) {
+    r.miss_m = MissVector(s, c);  // Eq. 4
+    // |r_m| = |S x c| / |c| (each box once per factor) is a second enclosure.
+    const Interval both = Intersect(Norm(r.miss_m), Norm(Cross(s, c)) / Norm(c));
+    miss_norm = both.IsEmpty() ? Norm(r.miss_m) : both;
+  } else {
+    r.miss_m = s + c * tau_geom;
+    miss_norm = Norm(r.miss_m);
+  }
+  r.r_res_m = r.r_safe_m - miss_norm;  // Eq. 7
+  r.conflict = r.threat && r.r_res_m.hi() > 0.0;
+  if (!r.conflict) return r;
+  const IVec3 vb = va + c;
+  const Interval share = Norm(vb) / (Norm(va) + Norm(vb));
+  const Eigen::Vector3d miss_mid = r.miss_m.Mid();
+  if (miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi()) {
+    r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * RightOf(va.Mid()));
+    r.head_on = true;
+  } else {
+    // Eq. 10 as written: share [r_res] / |[r_m]| (-[r_m]).
+    r.correction_m = (share * r.r_res_m / miss_norm) * (-r.miss_m);
+  }
+  r.avoidance_m = va * tau_geom + r.correction_m;  // Eq. 11
+  return r;
+}
+
 }  // namespace
 
 Interval TimeToClosestApproach(const IVec3& s, const IVec3& c) {
   return -Dot(s, c) / SquaredNorm(c);
+}
+
+IVec3 MissVector(const IVec3& s, const IVec3& c) {
+  // c x (S x c) = S (c.c) - c (S.c), written per component so that each
+  // square of [c] is enclosed as a square (never negative) and c_x appears
+  // once outside them: x: S_x (c_y^2 + c_z^2) - c_x (S_y c_y + S_z c_z).
+  // The fraction (c_y^2 + c_z^2) / |c|^2 = a / (a + b), a, b >= 0 and
+  // independent, is enclosed exactly by its monotonicity.
+  const Interval q[3] = {Sqr(c.x), Sqr(c.y), Sqr(c.z)};
+  const Interval* sv[3] = {&s.x, &s.y, &s.z};
+  const Interval* cv[3] = {&c.x, &c.y, &c.z};
+  const Interval n2 = q[0] + q[1] + q[2];
+  // r_m is the projection of S on the plane normal to c, so it lies on the
+  // sphere with diameter 0..S (Thales): |r_m - S/2| <= |S|/2 per component.
+  const Interval half_norm = Norm(s) * Interval(0.5);
+  Interval out[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const Interval a = q[j] + q[k];  // weight of S_i
+    const Interval b = q[i];
+    Interval frac = Interval(0.0, 1.0);
+    if (a.lo() + b.hi() > 0.0 && a.hi() + b.lo() > 0.0) {
+      frac = Intersect(frac, Hull(Interval(a.lo()) / (Interval(a.lo()) + Interval(b.hi())),
+                                  Interval(a.hi()) / (Interval(a.hi()) + Interval(b.lo()))));
+    }
+    const Interval cross_form = *sv[i] * frac - *cv[i] * (*sv[j] * *cv[j] + *sv[k] * *cv[k]) / n2;
+    const Interval thales = *sv[i] * Interval(0.5) + Interval(-1.0, 1.0) * half_norm;
+    const Interval both = Intersect(cross_form, thales);
+    out[i] = both.IsEmpty() ? thales : both;
+  }
+  return {out[0], out[1], out[2]};
+}
+
+bool UsableSet(const IVec3& u, double yaw_rad, double pitch_rad) {
+  if (u.IsEmpty() || !u.IsBounded()) return false;
+  const AngleBox a = ToAngles(u, yaw_rad, pitch_rad);
+  constexpr double kTwoPi = 6.283185307179586476925;
+  return !a.heading_rad.IsEmpty() && a.heading_rad.Width() < kTwoPi && a.elevation_rad.IsBounded();
 }
 
 AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& own,
@@ -47,12 +122,13 @@ AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& 
   r.threat = Triggered(r.tau_s, config.trigger);
 
   // The geometry uses tau up to the horizon (tau is unbounded when the
-  // velocity box touches zero); the paper-literal form keeps negative tau.
-  const double horizon = config.tau_horizon_s;
-  const Interval tau_geom =
-      config.correction == CorrectionForm::kLiteral && !point
-          ? Intersect(r.tau_s, Interval(-std::numeric_limits<double>::infinity(), horizon))
-          : Intersect(r.tau_s, Interval(0.0, horizon));
+  // velocity box touches zero; 0 = no horizon); the paper-literal form keeps
+  // negative tau unless negative_tau is kClip.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double horizon = config.tau_horizon_s > 0.0 ? config.tau_horizon_s : kInf;
+  const bool literal = config.correction == CorrectionForm::kLiteral && !point;
+  if (literal) return EvaluateLiteral(s, c, va, r, config, horizon);
+  const Interval tau_geom = Intersect(r.tau_s, Interval(0.0, horizon));
   if (tau_geom.IsEmpty()) return r;
 
   r.miss_m = s + c * tau_geom;
@@ -91,12 +167,9 @@ AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& 
   if (head_on) {
     r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * RightOf(va.Mid()));
     r.head_on = true;
-  } else if (point) {
-    // Eq. 10 on points.
-    r.correction_m = IVec3(share.Mid() * r.r_res_m.Mid() * (-miss_mid.normalized()));
   } else {
-    // Eq. 10 as written, in interval arithmetic.
-    r.correction_m = (share * r.r_res_m) * (-Unit(r.miss_m));
+    // Eq. 10 on points (the interval forms returned above).
+    r.correction_m = IVec3(share.Mid() * r.r_res_m.Mid() * (-miss_mid.normalized()));
   }
   r.avoidance_m = va * tau_geom + r.correction_m;  // Eq. 11
   return r;

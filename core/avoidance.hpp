@@ -27,7 +27,7 @@ struct OwnInput {
 
 struct AvoidanceResult {
   Interval tau_s;            // Eq. 5
-  IVec3 miss_m;              // Eq. 4, r_m = S + c tau
+  IVec3 miss_m;              // Eq. 4 (MissForm: cross product, or S + c tau)
   Interval r_safe_m;         // Eq. 6
   Interval r_res_m;          // Eq. 7
   bool threat = false;       // trigger on tau
@@ -39,6 +39,19 @@ struct AvoidanceResult {
 
 // Eq. 5 alone: -(S.c)/(c.c).
 Interval TimeToClosestApproach(const IVec3& s, const IVec3& c);
+
+// Eq. 4 in the paper's cross-product form, scaled to metres:
+// [c] x ([S] x [c]) / ([c].[c]), each component ordered so that [c]'s squares
+// are enclosed as squares, and intersected with the sphere on the diameter
+// 0..S that every projection of S lies on (bounded even if 0 is in [c]).
+// An enclosure of {c x (S x c) / |c|^2 : S in [S], c in [c]}.
+IVec3 MissVector(const IVec3& s, const IVec3& c);
+
+// Whether an avoidance box [U] gives a usable heading set: bounded, and its
+// heading interval relative to the flight direction (yaw, pitch) is not the
+// whole circle (it neither touches the origin nor straddles the backward
+// axis). See UnusableSet in core/config.hpp.
+bool UsableSet(const IVec3& u, double yaw_rad, double pitch_rad);
 
 // Evaluates one obstacle. `mode` must be kPoint or kInterval; in kPoint mode
 // every box is first collapsed to its midpoint.

@@ -25,13 +25,24 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
     c.avoidance.empty_policy = EmptyIntersectionPolicy::kStop;
     c.avoidance.correction = CorrectionForm::kLiteral;
     c.avoidance.head_on_fraction = 0.0;
+    // Eq. 4 in its cross-product form, tau < 0 = avoidance complete, no tau
+    // horizon, an unbounded or backward [U] gives no set (docs/PAPER.md).
+    c.avoidance.miss_form = MissForm::kCrossProduct;
+    c.avoidance.negative_tau = NegativeTau::kClip;
+    c.avoidance.unusable_set = UnusableSet::kDiscard;
+    c.avoidance.tau_horizon_s = 0.0;
     return c;
   }
   return std::nullopt;
 }
 
 const char* ToString(VelocityEstimatorMode m) {
-  return m == VelocityEstimatorMode::kPaperDifference ? "paper-difference" : "set-membership";
+  switch (m) {
+    case VelocityEstimatorMode::kPaperDifference: return "paper-difference";
+    case VelocityEstimatorMode::kMidpointDifference: return "midpoint-difference";
+    case VelocityEstimatorMode::kSetMembership: return "set-membership";
+  }
+  return "?";
 }
 const char* ToString(AvoidanceMode m) {
   switch (m) {
@@ -58,5 +69,8 @@ const char* ToString(EmptyIntersectionPolicy p) {
 const char* ToString(CorrectionForm c) {
   return c == CorrectionForm::kLiteral ? "literal" : "conservative";
 }
+const char* ToString(MissForm f) { return f == MissForm::kCrossProduct ? "cross-product" : "sum"; }
+const char* ToString(NegativeTau t) { return t == NegativeTau::kClip ? "clip" : "keep"; }
+const char* ToString(UnusableSet u) { return u == UnusableSet::kDiscard ? "discard" : "whole-circle"; }
 
 }  // namespace uavsim::core

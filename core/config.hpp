@@ -24,6 +24,7 @@ struct SensorConfig {
 
 enum class VelocityEstimatorMode {
   kPaperDifference,  // Eq. 3: ([S_k] - [S_{k-1}]) / dt
+  kMidpointDifference,  // ([S_k] - mid[S_{k-1}]) / dt: a narrower reading of Eq. 3
   kSetMembership,    // window difference, inflated by the acceleration bound,
                      // intersected with the propagated previous estimate
 };
@@ -47,6 +48,21 @@ enum class CorrectionForm {
   kLiteral,       // Eq. 10 evaluated in interval arithmetic as written
   kConservative,  // direction from the midpoint miss vector, magnitude sup r_res
 };
+// Options of the kLiteral correction (docs/PAPER.md); the first value of each
+// is the paper's reading, the second what the project did before.
+enum class MissForm {
+  kCrossProduct,  // Eq. 4: [c] x ([S] x [c]) / ([c].[c]), intersected with Eq. 5's [S] + [c][tau]
+  kSum,           // [S] + [c][tau] alone
+};
+enum class NegativeTau {
+  kClip,  // [tau] cut to [0, horizon]: tau < 0 is "avoidance complete" (paper V-A)
+  kKeep,  // [tau] cut to (-inf, horizon]: [v_a][tau] reaches behind the agent
+};
+enum class UnusableSet {
+  kDiscard,      // a [U] that is unbounded, touches the origin or straddles the
+                 // backward axis gives no set (no set left: way-point guidance)
+  kWholeCircle,  // it becomes the heading interval [-pi, pi] (mid 0: hold heading)
+};
 
 struct AvoidanceConfig {
   AvoidanceMode mode = AvoidanceMode::kInterval;
@@ -61,7 +77,23 @@ struct AvoidanceConfig {
   double head_on_fraction = 0.5;
   // Obstacles whose closest approach is further ahead than this are ignored
   // (tau is unbounded when the relative velocity box contains zero).
+  // 0 = no horizon (the paper has none).
   double tau_horizon_s = 30.0;
+  // Used by CorrectionForm::kLiteral only.
+  MissForm miss_form = MissForm::kSum;
+  NegativeTau negative_tau = NegativeTau::kKeep;
+  UnusableSet unusable_set = UnusableSet::kWholeCircle;
+};
+
+// Eq. 19's process noise w_k, added to the true state after each step (the
+// paper gives no magnitude; 0 = off). Drawn from a generator of its own per
+// agent, seeded from (run seed, agent id), so the sensor noise is the same
+// with it on or off. The velocity follows the perturbed attitude (constant
+// speed).
+struct ProcessNoiseConfig {
+  double position_sigma_m = 0.0;    // per axis, per step
+  double attitude_sigma_rad = 0.0;  // pitch and yaw, per step
+  bool Enabled() const { return position_sigma_m > 0.0 || attitude_sigma_rad > 0.0; }
 };
 
 // Eq. 17 and Table I (OpenMAS numbers).
@@ -80,6 +112,7 @@ struct AlgorithmConfig {
   EstimatorConfig estimator;
   AvoidanceConfig avoidance;
   ControlConfig control;
+  ProcessNoiseConfig process_noise;
 };
 
 // Names of the presets: "off", "point", "interval-paper", "interval".
@@ -93,5 +126,8 @@ const char* ToString(ThreatTrigger t);
 const char* ToString(IntersectionSpace s);
 const char* ToString(EmptyIntersectionPolicy p);
 const char* ToString(CorrectionForm c);
+const char* ToString(MissForm f);
+const char* ToString(NegativeTau t);
+const char* ToString(UnusableSet u);
 
 }  // namespace uavsim::core

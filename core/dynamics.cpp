@@ -39,4 +39,11 @@ AgentState Integrate(const AgentState& s, const Eigen::Vector3d& accel_cmd_radps
   return n;
 }
 
+void AddProcessNoise(AgentState& s, double speed_mps, const ProcessNoiseConfig& noise, Rng& rng) {
+  for (int i = 0; i < 3; ++i) s.position_enu_m[i] += rng.Normal(noise.position_sigma_m);
+  s.attitude_rad.y() += rng.Normal(noise.attitude_sigma_rad);
+  s.attitude_rad.z() = WrapAngle(s.attitude_rad.z() + rng.Normal(noise.attitude_sigma_rad));
+  s.velocity_enu_mps = speed_mps * FlightDirection(s.attitude_rad.y(), s.attitude_rad.z());
+}
+
 }  // namespace uavsim::core

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "core/config.hpp"
+#include "core/rng.hpp"
 #include "core/state.hpp"
 
 namespace uavsim::core {
@@ -20,5 +21,10 @@ AgentState Integrate(const AgentState& s, const Eigen::Vector3d& accel_cmd_radps
 
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double a);
+
+// Eq. 19's process noise w_k on a state just integrated: N(0, sigma^2) on
+// each position axis, then on pitch and yaw (5 normals from `rng`, in that
+// order); the velocity follows the new attitude at `speed_mps`.
+void AddProcessNoise(AgentState& s, double speed_mps, const ProcessNoiseConfig& noise, Rng& rng);
 
 }  // namespace uavsim::core

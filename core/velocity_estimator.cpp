@@ -19,6 +19,12 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s) {
     last_ = (history_.back() - history_.front()) / Interval(dt_s_);
     return last_;
   }
+  if (config_.mode == VelocityEstimatorMode::kMidpointDifference) {
+    while (history_.size() > 2) history_.pop_front();
+    if (history_.size() < 2) return std::nullopt;
+    last_ = (history_.back() - IVec3(history_.front().Mid())) / Interval(dt_s_);
+    return last_;
+  }
   const std::size_t window = static_cast<std::size_t>(config_.window_samples);
   while (history_.size() > window + 1) history_.pop_front();
   if (history_.size() < 2) return std::nullopt;

@@ -2,6 +2,8 @@
 // relative-position boxes [S_k] (paper Eq. 3, ALGORITHM.md §3).
 //
 // Paper mode: [c_k] = ([S_k] - [S_{k-1}]) / dt; no estimate on first sight.
+// Midpoint mode: [c_k] = ([S_k] - mid[S_{k-1}]) / dt, half as wide; not an
+// enclosure of the true velocity (the previous box is taken as its centre).
 // Set-membership mode: [c_k] = ([S_k] - [S_{k-m}]) / (m dt), inflated by
 // a_max dt (m + 1) / 2 per axis (the newest velocity differs from the
 // window's mean velocity by at most that much if |relative acceleration| <=
