@@ -90,6 +90,11 @@ class RecordReader {
   // Every recorded step: states (id order) and compute times (0 where not
   // recorded); decisions are not read back.
   std::vector<core::StepRecord> Steps(std::int64_t run_id) const;
+  // Fills each step's decisions (per agent, id order: commands and the
+  // per-obstacle decisions) from the decisions and commands tables; agents
+  // without rows at a step get an empty Decision. A run recorded without
+  // decisions leaves every step's decisions empty and returns false.
+  bool ReadDecisions(std::int64_t run_id, std::vector<core::StepRecord>& steps) const;
   // The state hash (core::StateHasher) of the recorded states: equal to the
   // run's state_hash when every step was recorded exactly.
   std::uint64_t HashOfStates(std::int64_t run_id) const;
