@@ -91,6 +91,8 @@ void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
   run_cmd.add_flag("--realtime", args.realtime, "Pace ticks to the wall clock (dt / speed); default: fast");
   run_cmd.add_option("--speed", args.speed, "Real-time factor for --realtime")->check(CLI::PositiveNumber);
   run_cmd.add_option("--out", args.out_dir, "Directory of the monitor's run records")->capture_default_str();
+  run_cmd.add_option("--live", args.live_port, "Live view on this TCP port: 3-D web page and foxglove.websocket.v1")
+      ->check(CLI::Range(1, 65535));
   run_cmd.add_flag("-v,--verbose", args.verbosity, "More log output from the processes (repeatable)");
   run_cmd.add_option("--join-timeout-s", args.join_timeout_s, "How long the world waits for its agents")
       ->check(CLI::PositiveNumber)->capture_default_str();
@@ -146,6 +148,10 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
   if (!args.record_path.empty()) {
     monitor_args.push_back("--record");
     monitor_args.push_back(args.record_path);
+  }
+  if (args.live_port) {
+    monitor_args.push_back("--live");
+    monitor_args.push_back(std::to_string(*args.live_port));
   }
   children.push_back(std::make_unique<ChildProcess>("monitor", bin + "/uavsim-monitor", with_node_args(monitor_args)));
   for (std::uint32_t i = 0; i < n; ++i) {

@@ -29,6 +29,7 @@ struct RunDistributedArgs {
   double speed = 1.0;                      // --speed: real-time factor
   std::string out_dir = "out";             // --out: the monitor's run records
   std::string record_path;                 // --record: the monitor writes this SQLite run record instead
+  std::optional<int> live_port;            // --live PORT: the monitor serves the live view (3-D page, Foxglove)
   int verbosity = 0;                       // -v (repeatable): children's log level
   double join_timeout_s = 30.0;            // --join-timeout-s
   double lost_deadline_s = 2.0;            // --lost-deadline-s

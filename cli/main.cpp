@@ -112,6 +112,10 @@ int main(int argc, char** argv) {
         dds_args.record_path = record_path;  // the monitor writes the run record
         return cli::RunDistributed(dds_args);
       }
+      if (dds_args.live_port) {
+        std::cerr << "uavsim run: --live is served by the monitor of a distributed run (drop --in-process)\n";
+        return 2;
+      }
       seed = dds_args.seed;
 #endif
       return RunInProcessCommand(run_path, seed, perturb, record_path);

@@ -1,6 +1,9 @@
 // uavsim-monitor: records a domain's runs. See monitor_node.hpp.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -8,6 +11,8 @@
 
 #include "monitor/db_recorder.hpp"
 #include "monitor/file_recorder.hpp"
+#include "monitor/live_feed.hpp"
+#include "monitor/live_server.hpp"
 #include "monitor/monitor_node.hpp"
 
 int main(int argc, char** argv) {
@@ -20,6 +25,11 @@ int main(int argc, char** argv) {
                  "write the runs into this SQLite run record (created or appended to) instead of files under --out");
   app.add_option("--world-timeout-s", options.world_timeout_s, "in a run, exit when no tick came for this long")
       ->check(CLI::PositiveNumber);
+  std::optional<std::uint16_t> live_port;
+  uavsim::monitor::LiveServerOptions live;
+  app.add_option("--live", live_port, "serve the live view on this TCP port: a 3-D web page and foxglove.websocket.v1");
+  app.add_option("--live-address", live.address, "listen address of the live view")->capture_default_str();
+  app.add_option("--web-dir", live.web_dir, "directory of the live page (default: the source tree's web/)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,6 +42,24 @@ int main(int argc, char** argv) {
       recorder = std::make_unique<uavsim::monitor::FileRecorder>(options.out_dir);
     } else {
       recorder = std::make_unique<uavsim::monitor::DbRecorder>(options.record_path);
+    }
+    std::unique_ptr<uavsim::monitor::LiveServer> server;
+    std::unique_ptr<uavsim::monitor::LiveFeed> feed;
+    if (live_port) {
+      if (live.web_dir.empty()) {
+        const char* env = std::getenv("UAVSIM_WEB_DIR");
+        live.web_dir = env && *env ? env : UAVSIM_WEB_DIR;
+      }
+      live.port = *live_port;
+      server = std::make_unique<uavsim::monitor::LiveServer>(live);
+      feed = std::make_unique<uavsim::monitor::LiveFeed>(*server);
+      options.live = feed.get();
+      std::fprintf(stderr, "uavsim-monitor: live view on http://%s:%u/ (foxglove.websocket.v1 on ws://%s:%u)\n",
+                   live.address.c_str(), server->port(), live.address.c_str(), server->port());
+      if (!std::filesystem::exists(live.web_dir + "/node_modules/three/build/three.module.js")) {
+        std::fprintf(stderr, "uavsim-monitor: %s/node_modules/three is missing (scripts/install-deps.sh installs it): "
+                     "the page will not load\n", live.web_dir.c_str());
+      }
     }
     uavsim::monitor::MonitorNode node(options, std::move(recorder));
     return node.Run();

@@ -150,6 +150,7 @@ void MonitorNode::HandleAssigns() {
       r.steps.StartAt(*last + 1);
     }
     recorder_->BeginRun(r.info);
+    if (options_.live) options_.live->BeginRun(a.run_id(), *r.scenario);
     current_run_ = a.run_id();
     last_tick_at_ = Clock::now();
     ticked_ = false;
@@ -225,6 +226,7 @@ void MonitorNode::OnState(const wire::State& s, const std::string& source) {
   // The recorder gets every valid state, also those the separations no
   // longer need (an agent's last state after it arrived; counted as stale).
   recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s));
+  if (options_.live) options_.live->AddState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s));
   if (auto late = dds::CheckState(s, s.run_id(), n, {r.steps.next_step(), max_step})) {
     r.rejects.Count(*late);
     return;
@@ -245,6 +247,7 @@ bool MonitorNode::RecordCompleteSteps(RunData& r, bool give_up) {
   const std::size_t gaps = r.steps.gaps().size();
   const bool done = r.steps.Poll(now_s, give_up, [&](const core::SeparationAssembler::Step& step) {
     recorder_->RecordSeparations(r.info.run_id, step.step, step.time_s, step.pairs);
+    if (options_.live) options_.live->StepComplete(r.info.run_id, step.step);
   });
   for (std::size_t g = gaps; g < r.steps.gaps().size(); ++g) {
     log().warn("run {:016x}: steps {}..{} incomplete (a tick or state sample missing): recorded as a gap",
@@ -304,6 +307,7 @@ void MonitorNode::HandleEvents() {
     const core::Event ev = dds::FromWire(e);
     r.events.push_back(ev);
     recorder_->RecordEvent(e.run_id(), ev);
+    if (options_.live) options_.live->AddEvent(e.run_id(), ev);
     if (ev.type == core::EventType::kLost) log().warn("run {:016x}: agent {} lost", e.run_id(), ev.agent_a);
   });
 }

@@ -23,6 +23,7 @@
 #include "dds/node_support.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
+#include "monitor/live_feed.hpp"
 #include "monitor/run_recorder.hpp"
 
 namespace uavsim::monitor {
@@ -37,6 +38,7 @@ struct MonitorOptions {
   // step (or the outcome) came is recorded as a gap, so one lost sample
   // cannot hold back the rest of the run.
   double gap_after_s = 1.0;
+  LiveFeed* live = nullptr;  // the live view (--live PORT), if any: fed every sample, event and complete step
 };
 
 inline constexpr int kExitOk = 0;
