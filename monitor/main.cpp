@@ -62,7 +62,15 @@ int main(int argc, char** argv) {
       }
     }
     uavsim::monitor::MonitorNode node(options, std::move(recorder));
-    return node.Run();
+    const int rc = node.Run();
+    if (server) {
+      const uavsim::monitor::LiveStats st = server->stats();
+      std::fprintf(stderr, "uavsim-monitor: live view: %llu steps in, %llu shown, %llu clients, %llu frames dropped for "
+                   "slow clients\n", static_cast<unsigned long long>(st.steps_in),
+                   static_cast<unsigned long long>(st.steps_published), static_cast<unsigned long long>(st.clients),
+                   static_cast<unsigned long long>(st.frames_dropped));
+    }
+    return rc;
   } catch (const uavsim::dds::ProfileError& e) {
     std::fprintf(stderr, "uavsim-monitor: %s\n", e.what());
     return 2;

@@ -34,6 +34,7 @@ uavsim_unit_test(cli_checks_test unit/cli/checks_loader_test.cpp unit/cli/checks
 target_link_libraries(cli_checks_test PRIVATE uavsim_cli_record uavsim_loader)
 target_compile_definitions(cli_checks_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(integration_record)
+add_subdirectory(web)
 add_subdirectory(badinput)
 add_subdirectory(fuzz)
 

@@ -97,12 +97,12 @@ class View3D {
     }
     const size = box.getSize(new THREE.Vector3());
     const extent = Math.max(size.x, size.y, size.z, 20);
-    this.minRadius = extent / 110;  // small UAVs are drawn this big at least, to be seen
+    this.minRadius = extent / 75;  // small UAVs are drawn this big at least, to be seen
     box.getCenter(this.target);
-    this.orbit.distance = 1.15 * extent / Math.tan((this.camera.fov * Math.PI) / 360);
+    this.orbit.distance = 0.9 * extent / Math.tan((this.camera.fov * Math.PI) / 360);
     if (this.grid) this.scene.remove(this.grid);
     const step = Math.pow(10, Math.floor(Math.log10(extent / 2)));
-    const cells = Math.ceil((1.6 * extent) / step);
+    const cells = Math.ceil((1.3 * extent) / step);
     this.grid = new THREE.GridHelper(cells * step, cells, 0x3a4456, 0x232a36);
     this.grid.rotation.x = Math.PI / 2;
     this.grid.position.set(this.target.x, this.target.y, Math.min(0, box.min.z));

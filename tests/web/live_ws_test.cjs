@@ -5,6 +5,9 @@
 // message-data frames (subscription id, simulated time) and their JSON,
 // sees time advance, and gets nothing more after unsubscribing. A client
 // without the subprotocol is refused, and the page is served over HTTP.
+// Meanwhile a second client subscribes to every channel and never reads:
+// the run must still end with the state hash of the same scenario run in
+// process, and the monitor must report frames dropped for that client.
 // Usage: node live_ws_test.cjs UAVSIM SCENARIO PORT DOMAIN
 'use strict';
 const assert = require('node:assert/strict');
@@ -13,6 +16,9 @@ const WebSocket = require('ws');
 const { sleep, waitForPort, startRun, deadline } = require('./harness.cjs');
 
 const [uavsim, scenario, portArg, domainArg] = process.argv.slice(2);
+const inProcess = require('node:child_process').execFileSync(uavsim, ['run', '--in-process', scenario],
+  { encoding: 'utf8' });
+const goldenHash = /state hash:? ([0-9a-f]{16})/.exec(inProcess)[1];
 const port = Number(portArg);
 deadline(120000, 'live WebSocket test');
 
@@ -27,7 +33,7 @@ function get(path) {
 }
 
 async function main() {
-  const run = startRun({ uavsim, scenario, port, domain: domainArg, extra: ['--realtime', '--speed', '2'] });
+  const run = startRun({ uavsim, scenario, port, domain: domainArg, extra: ['--realtime', '--speed', '4'] });
   try {
     await waitForPort(port, 30000);
 
@@ -85,6 +91,14 @@ async function main() {
       JSON.parse(c.schema);
     }
 
+    // The stalled client: subscribes to everything, then stops reading.
+    const stalled = new WebSocket(`ws://127.0.0.1:${port}/`, ['foxglove.websocket.v1']);
+    await new Promise((resolve, reject) => { stalled.once('open', resolve); stalled.once('error', reject); });
+    stalled.send(JSON.stringify({ op: 'subscribe',
+      subscriptions: [...channels.values()].map((c, i) => ({ id: 100 + i, channelId: c.id })) }));
+    await sleep(200);
+    stalled._socket.pause();
+
     const subs = { frame: 7, scene: 8, agent: 9 };
     ws.send(JSON.stringify({ op: 'subscribe', subscriptions: [
       { id: subs.frame, channelId: channels.get('/uavsim/frame').id },
@@ -122,6 +136,18 @@ async function main() {
     const after = decoded().length;
     assert.equal(after, before, 'no message data after unsubscribe');
     ws.close();
+    // The run goes on to its end despite the stalled client.
+    const code = await Promise.race([run.exited, sleep(60000).then(() => 'still running')]);
+    assert.equal(code, 0, `the run ends by itself (exit ${code})\n${run.log()}`);
+    const hash = /state hash: ([0-9a-f]{16})/.exec(run.log());
+    assert.ok(hash, `a state hash\n${run.log()}`);
+    assert.equal(hash[1], goldenHash, 'the golden state hash with a stalled live client');
+    const stats = /live view: (\d+) steps in, (\d+) shown, (\d+) clients, (\d+) frames dropped/.exec(run.log());
+    assert.ok(stats, `the monitor reports the live view\n${run.log()}`);
+    assert.ok(Number(stats[4]) > 0, 'frames dropped for the stalled client (it did fall behind)');
+    assert.ok(Number(stats[2]) > 0 && Number(stats[2]) <= Number(stats[1]), 'steps shown');
+    stalled.terminate();
+    console.log(`${stats[0]}`);
     console.log(`live ws ok: ${channels.size} channels, ${frames.length} frames, last step ${last.msg.step} ` +
                 `(t = ${last.msg.time_s} s), ${last.msg.agents.length} agents`);
   } finally {

@@ -18,11 +18,12 @@ if (!mcapPath || !dbPath || !runArg) {
 }
 const runId = Number(runArg);
 
-function sql(query) {
+// Every query in one python3 run (starting python is the slow part).
+function sqlAll(queries) {
   const py = 'import json,sqlite3,sys\n' +
     'c=sqlite3.connect("file:"+sys.argv[1]+"?mode=ro",uri=True)\n' +
-    'print(json.dumps(c.execute(sys.argv[2]).fetchall()))';
-  return JSON.parse(execFileSync('python3', ['-c', py, dbPath, query], { encoding: 'utf8' }));
+    'print(json.dumps([c.execute(q).fetchall() for q in json.loads(sys.argv[2])]))';
+  return JSON.parse(execFileSync('python3', ['-c', py, dbPath, JSON.stringify(queries)], { encoding: 'utf8' }));
 }
 
 async function main() {
@@ -33,9 +34,17 @@ async function main() {
   };
   const reader = await McapIndexedReader.Initialize({ readable });  // checks the summary CRC
 
-  const [[agents, dt]] = sql(`SELECT agent_count, dt_s FROM runs WHERE run_id = ${runId}`);
-  const [[steps]] = sql(`SELECT count(DISTINCT step) FROM states WHERE run_id = ${runId}`);
-  const [[events]] = sql(`SELECT count(*) FROM events WHERE run_id = ${runId}`);
+  // The step in the middle of agent 1's recorded states, and what the record says of it.
+  const mid = `(SELECT step FROM states WHERE run_id = ${runId} AND agent = 1 ORDER BY step LIMIT 1 OFFSET ` +
+              `(SELECT count(*) / 2 FROM states WHERE run_id = ${runId} AND agent = 1))`;
+  const [[[agents, dt]], [[steps]], [[events]], [[x, y, z, status, midStep]], [[lastStep]], [[decisionRows]]] = sqlAll([
+    `SELECT agent_count, dt_s FROM runs WHERE run_id = ${runId}`,
+    `SELECT count(DISTINCT step) FROM states WHERE run_id = ${runId}`,
+    `SELECT count(*) FROM events WHERE run_id = ${runId}`,
+    `SELECT pos_x_m, pos_y_m, pos_z_m, status, step FROM states WHERE run_id = ${runId} AND agent = 1 AND step = ${mid}`,
+    `SELECT max(step) FROM states WHERE run_id = ${runId}`,
+    `SELECT count(*) FROM decisions WHERE run_id = ${runId} AND agent = 1 AND step = ${mid}`,
+  ]);
 
   // Channels and schemas.
   const want = new Map([
@@ -82,20 +91,14 @@ async function main() {
 
   // One position, bit for bit, at a step in the middle; its log time is
   // simulated time.
-  const [[mid]] = sql(`SELECT step FROM states WHERE run_id = ${runId} AND agent = 1 ORDER BY step ` +
-                      `LIMIT 1 OFFSET ${Math.floor(steps / 2)}`);
-  const [[x, y, z, status]] = sql(`SELECT pos_x_m, pos_y_m, pos_z_m, status FROM states WHERE run_id = ${runId} ` +
-                                  `AND step = ${mid} AND agent = 1`);
-  const got = byStep.get(mid);
-  assert.ok(got, `/agent/1 has step ${mid}`);
-  assert.deepEqual(got.msg.position_enu_m, { x, y, z }, `position of agent 1 at step ${mid}`);
+  const got = byStep.get(midStep);
+  assert.ok(got, `/agent/1 has step ${midStep}`);
+  assert.deepEqual(got.msg.position_enu_m, { x, y, z }, `position of agent 1 at step ${midStep}`);
   assert.equal(got.msg.status, status);
-  assert.equal(got.logTime, BigInt(Math.round(mid * dt * 1e9)), 'log time = simulated time');
-  const [[lastStep]] = sql(`SELECT max(step) FROM states WHERE run_id = ${runId}`);
+  assert.equal(got.logTime, BigInt(Math.round(midStep * dt * 1e9)), 'log time = simulated time');
   assert.ok(maxLog >= BigInt(Math.round(lastStep * dt * 1e9)), 'the last step is in the file');
 
   // Decisions (distributed and in-process records carry them): tau and r_res.
-  const [[decisionRows]] = sql(`SELECT count(*) FROM decisions WHERE run_id = ${runId} AND agent = 1 AND step = ${mid}`);
   assert.equal((got.msg.decision?.obstacles ?? []).length, decisionRows, 'obstacle decisions at the step');
 
   // Data section CRC, recomputed here from the bytes.
@@ -115,7 +118,7 @@ async function main() {
   assert.equal(streamed, total, 'streamed messages');
 
   console.log(`mcap ok: ${total} messages on ${topics.size} channels, ${steps} steps, ${events} events; ` +
-              `agent 1 at step ${mid}: (${x}, ${y}, ${z})`);
+              `agent 1 at step ${midStep}: (${x}, ${y}, ${z})`);
 }
 
 main().catch((e) => {
