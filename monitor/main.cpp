@@ -1,14 +1,13 @@
 // uavsim-monitor: records a domain's runs. See monitor_node.hpp.
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 #include <CLI/CLI.hpp>
 
-#include "dds/dds_error.hpp"
-
+#include "dds/node.hpp"
 #include "monitor/db_recorder.hpp"
 #include "monitor/file_recorder.hpp"
 #include "monitor/live_feed.hpp"
@@ -18,7 +17,6 @@
 int main(int argc, char** argv) {
   uavsim::monitor::MonitorOptions options;
   CLI::App app{"uavsim-monitor: records every run of a DDS domain"};
-  app.failure_message(CLI::FailureMessage::help);
   uavsim::dds::AddNodeOptions(app, options.node);
   app.add_option("--out", options.out_dir, "directory of the run records");
   app.add_option("--record", options.record_path,
@@ -30,13 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--live", live_port, "serve the live view on this TCP port: a 3-D web page and foxglove.websocket.v1");
   app.add_option("--live-address", live.address, "listen address of the live view")->capture_default_str();
   app.add_option("--web-dir", live.web_dir, "directory of the live page (default: the source tree's web/)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return e.get_exit_code() == 0 ? 0 : 2;
-  }
-  try {
+  return uavsim::dds::RunNodeMain("uavsim-monitor", app, argc, argv, [&] {
     std::unique_ptr<uavsim::monitor::RunRecorder> recorder;
     if (options.record_path.empty()) {
       recorder = std::make_unique<uavsim::monitor::FileRecorder>(options.out_dir);
@@ -71,11 +63,5 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(st.frames_dropped));
     }
     return rc;
-  } catch (const uavsim::dds::ProfileError& e) {
-    std::fprintf(stderr, "uavsim-monitor: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "uavsim-monitor: %s\n", e.what());
-    return uavsim::monitor::kExitError;
-  }
+  });
 }
