@@ -183,6 +183,19 @@ class View3D {
   }
   markersOnScreen() { return countMarkers(this, this.uavs); }
   litFraction() { return lit(this.pixels()); }
+  backfill(id, points) { backfillTrail(this.uavs[id], points); }
+}
+
+// Trail points from before the page joined go in front of those it saw:
+// the scene's trail up to the page's first point (the scene rounds to a
+// millimetre). No overlap: the page saw more than the trail holds.
+function backfillTrail(u, points) {
+  if (!u || points.length === 0) return;
+  const first = u.points[0];
+  if (!first) return;  // no frame seen yet: the frames will draw it
+  const dims = first.length;  // 3 in the 3-D view, 2 in the top-down one
+  const k = points.findIndex((p) => Math.hypot(...first.map((v, i) => p[i] - v)) < 0.01);
+  if (k > 0) u.points = points.slice(0, k).map((p) => p.slice(0, dims)).concat(u.points).slice(-TRAIL_POINTS);
 }
 
 class View2D {
@@ -268,6 +281,7 @@ class View2D {
   }
   markersOnScreen() { return countMarkers(this, this.uavs); }
   litFraction() { return lit(this.pixels()); }
+  backfill(id, points) { backfillTrail(this.uavs[id], points); }
 }
 
 // UAV markers whose centre is on screen and drawn there (not background).
@@ -350,6 +364,9 @@ function connect() {
   const ws = new WebSocket(`ws://${location.host}/`, 'foxglove.websocket.v1');
   ws.binaryType = 'arraybuffer';
   let frameSub = null;
+  let sceneChannel = null;  // /scene/uavs: its last message holds the trails so far
+  let trailSub = null;
+  let backfilled = '';
   let nextSub = 1;
   const conn = document.getElementById('conn');
   ws.onopen = () => { state.connected = true; conn.textContent = `connected to ${location.host}`; };
@@ -362,6 +379,8 @@ function connect() {
     if (typeof ev.data === 'string') {
       const msg = JSON.parse(ev.data);
       if (msg.op === 'advertise') {
+        const scene = msg.channels.find((c) => c.topic === '/scene/uavs');
+        if (scene) sceneChannel = scene.id;
         const ch = msg.channels.find((c) => c.topic === '/uavsim/frame');
         if (ch) {
           frameSub = { id: nextSub++, channel: ch.id };
@@ -375,8 +394,27 @@ function connect() {
       return;
     }
     const dv = new DataView(ev.data);
-    if (dv.getUint8(0) !== 1 || !frameSub || dv.getUint32(1, true) !== frameSub.id) return;
-    onFrame(JSON.parse(new TextDecoder().decode(new Uint8Array(ev.data, 13))));
+    if (dv.getUint8(0) !== 1) return;
+    const sub = dv.getUint32(1, true);
+    const json = () => JSON.parse(new TextDecoder().decode(new Uint8Array(ev.data, 13)));
+    if (trailSub !== null && sub === trailSub) {
+      // Joined mid-run: the trails flown so far, once, from the Foxglove scene.
+      for (const e of json().entities) {
+        const m = /^uav\/(\d+)$/.exec(e.id);
+        if (m && e.lines && e.lines[0]) view.backfill(Number(m[1]), e.lines[0].points.map((p) => [p.x, p.y, p.z]));
+      }
+      ws.send(JSON.stringify({ op: 'unsubscribe', subscriptionIds: [trailSub] }));
+      trailSub = null;
+      return;
+    }
+    if (!frameSub || sub !== frameSub.id) return;
+    const frame = json();
+    onFrame(frame);
+    if (backfilled !== frame.run && sceneChannel !== null && trailSub === null) {
+      backfilled = frame.run;
+      trailSub = nextSub++;
+      ws.send(JSON.stringify({ op: 'subscribe', subscriptions: [{ id: trailSub, channelId: sceneChannel }] }));
+    }
   };
 }
 connect();

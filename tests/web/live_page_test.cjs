@@ -4,7 +4,7 @@
 // (the pixel at its projected centre is not background), the picture not
 // blank, the step advancing; with a huge threshold every pair is
 // highlighted. Saves a screenshot.
-// Usage: node live_page_test.cjs UAVSIM SCENARIO PORT DOMAIN AGENTS SCREENSHOT.png [MIN_STEP]
+// Usage: node live_page_test.cjs UAVSIM SCENARIO PORT DOMAIN AGENTS SCREENSHOT.png [MIN_STEP [QUERY]]
 'use strict';
 const assert = require('node:assert/strict');
 const fs = require('node:fs');
@@ -13,7 +13,7 @@ const path = require('node:path');
 const { chromium } = require('playwright-core');
 const { waitForPort, startRun, deadline } = require('./harness.cjs');
 
-const [uavsim, scenario, portArg, domain, agentsArg, shotPath, minStepArg] = process.argv.slice(2);
+const [uavsim, scenario, portArg, domain, agentsArg, shotPath, minStepArg, query = ''] = process.argv.slice(2);
 const port = Number(portArg);
 const agents = Number(agentsArg);
 const minStep = Number(minStepArg ?? 12);
@@ -36,7 +36,7 @@ async function main() {
     const page = await browser.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(String(e)));
-    await page.goto(`http://127.0.0.1:${port}/`);
+    await page.goto(`http://127.0.0.1:${port}/${query}`);
     await page.waitForFunction((k) => window.uavsim && window.uavsim.step >= k, minStep, { timeout: 90000 });
     const s = await page.evaluate(() => ({
       renderer: uavsim.renderer, error: uavsim.error, markers: uavsim.markerCount, agents: uavsim.agents,
