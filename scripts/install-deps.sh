@@ -25,6 +25,8 @@ PACKAGES=(
   docker.io debootstrap
   # interoperation with another DDS implementation (Cyclone DDS, its idlc)
   cyclonedds-dev cyclonedds-tools
+  # the live view's browser test and README screenshot (headless)
+  chromium
 )
 # Debian's npm, unless an npm is already there (e.g. a nodejs package that
 # bundles it and conflicts with Debian's npm).
@@ -44,7 +46,17 @@ for p in "${NPM_PACKAGES[@]}"; do
   command -v "$p" >/dev/null 2>&1 || npm_missing+=("$p")
 done
 
-if [ ${#missing[@]} -eq 0 ] && [ ${#npm_missing[@]} -eq 0 ]; then
+# Project-local npm packages (web/package-lock.json): three.js for the live
+# page, @mcap/core, ws and playwright-core for its tests. Reinstalled when the
+# lock file changed.
+WEB_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
+web_missing=0
+if [ ! -f "$WEB_DIR/node_modules/.package-lock.json" ] ||
+   [ "$WEB_DIR/package-lock.json" -nt "$WEB_DIR/node_modules/.package-lock.json" ]; then
+  web_missing=1
+fi
+
+if [ ${#missing[@]} -eq 0 ] && [ ${#npm_missing[@]} -eq 0 ] && [ $web_missing -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
   exit 0
 fi
@@ -60,5 +72,9 @@ fi
 if [ ${#npm_missing[@]} -ne 0 ]; then
   echo "install-deps: npm install -g ${npm_missing[*]}"
   $SUDO npm install -g --no-fund --no-audit "${npm_missing[@]}"
+fi
+if [ $web_missing -ne 0 ]; then
+  echo "install-deps: npm ci in web/ (three, @mcap/core, ws, playwright-core)"
+  npm ci --prefix "$WEB_DIR" --no-fund --no-audit
 fi
 echo "install-deps: done"
