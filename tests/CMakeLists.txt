@@ -20,6 +20,11 @@ uavsim_unit_test(core_separation_assembler_test unit/core/separation_assembler_t
 uavsim_unit_test(core_simulator_test unit/core/simulator_test.cpp)
 target_link_libraries(core_simulator_test PRIVATE uavsim_loader)
 target_compile_definitions(core_simulator_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Swarm scale (issue 11): hub delivery's sensed snapshot, the adaptive loss deadline.
+uavsim_unit_test(core_sensed_snapshot_test unit/core/sensed_snapshot_test.cpp)
+target_link_libraries(core_sensed_snapshot_test PRIVATE uavsim_loader)
+target_compile_definitions(core_sensed_snapshot_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+uavsim_unit_test(core_loss_deadline_test unit/core/loss_deadline_test.cpp)
 
 uavsim_unit_test(loader_scenario_loader_test unit/loader/scenario_loader_test.cpp)
 target_link_libraries(loader_scenario_loader_test PRIVATE uavsim_loader)
