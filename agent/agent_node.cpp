@@ -42,7 +42,8 @@ AgentNode::AgentNode(AgentOptions options) : options_(std::move(options)) {
   // Readers first: by the time the world sees our join, they exist.
   assign_reader_ = std::make_unique<dds::AssignReader>(*participant_, dds::kAssignTopic, &wakeup_);
   tick_reader_ = std::make_unique<dds::TickReader>(*participant_, dds::kTickTopic, &wakeup_);
-  state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);
+  // No state reader until a peer-to-peer run needs one: with hub delivery
+  // every state sample would still be delivered to it (N^2 a step).
   state_writer_ = std::make_unique<dds::StateWriter>(*participant_, dds::kStateTopic, &wakeup_);
   join_writer_ = std::make_unique<dds::JoinWriter>(*participant_, dds::kJoinTopic, &wakeup_);
 }
@@ -77,9 +78,11 @@ int AgentNode::Run() {
     if (auto rc = CheckWorld()) return *rc;
     // Wake on a tick, an assignment, a match change, or once the states the
     // pending tick needs can all be there; at the latest for the deadline checks.
-    const std::uint64_t needed = StatesNeeded();
-    state_reader_->WakeWhenUnread(needed);
-    if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
+    if (state_reader_) {
+      const std::uint64_t needed = StatesNeeded();
+      state_reader_->WakeWhenUnread(needed);
+      if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
+    }
     wakeup_.WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states.
@@ -90,7 +93,7 @@ int AgentNode::Run() {
 }
 
 std::uint64_t AgentNode::StatesNeeded() const {
-  if (!run_ || !run_->pending || !run_->own.IsActive()) return dds::StateReader::kNeverWake;
+  if (!run_ || run_->hub || !run_->pending || !run_->own.IsActive()) return dds::StateReader::kNeverWake;
   const auto it = run_->states.find(run_->pending->step());
   std::uint64_t missing = 0;
   for (std::uint32_t id : run_->pending->active()) {
@@ -135,10 +138,19 @@ void AgentNode::HandleAssigns() {
                   r.slot_prefix.size(), r.scenario.agents.size());
       return;
     }
+    r.hub = a.delivery() != wire::DELIVERY_P2P;
+    if (!r.hub && !state_reader_) {
+      // Created before state 0 is published (MaybePublishInitial waits for
+      // every reader of the run to match our writer, the peers' included);
+      // TRANSIENT_LOCAL hands it the peers' states 0 that came before.
+      state_reader_ = std::make_unique<dds::StateReader>(*participant_, dds::kStateTopic, &wakeup_);
+    }
+    r.world_deadline = std::make_unique<core::LossDeadline>(
+        core::LossDeadlineConfig{options_.world_timeout_s, 10.0, std::max(60.0, options_.world_timeout_s), 64});
     r.assigned_at = r.last_tick_at = Clock::now();
     world_prefix_ = dds::PrefixOf(info.publication_handle);
-    log().info("assigned slot {} ('{}') of run {:016x}, scenario '{}', seed {}", r.slot,
-               r.scenario.agents[r.slot].name, r.run_id, r.scenario.name, a.seed());
+    log().info("assigned slot {} ('{}') of run {:016x}, scenario '{}', seed {}, {} delivery", r.slot,
+               r.scenario.agents[r.slot].name, r.run_id, r.scenario.name, a.seed(), r.hub ? "hub" : "peer-to-peer");
     served_runs_.insert(r.run_id);
     run_ = std::move(r);
   });
@@ -173,11 +185,18 @@ void AgentNode::HandleTicks() {
     const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
     std::optional<dds::Reject> bad = dds::CheckTick(t, run_->run_id, n);
     if (!bad && !from_world) bad = dds::Reject::kForeignWriter;
+    // Hub delivery: a step tick must carry the snapshot (validated above
+    // against its active set); peer-to-peer ticks carry none.
+    if (!bad && t.command() == wire::TICK_STEP && run_->hub != !t.sensed().empty() && !t.active().empty()) {
+      bad = dds::Reject::kBadValue;
+    }
     if (bad) {
       Reject(*bad, source, "tick");
       return;
     }
-    run_->last_tick_at = Clock::now();
+    const auto now = Clock::now();
+    if (run_->ticked) run_->world_deadline->Observe(std::chrono::duration<double>(now - run_->last_tick_at).count());
+    run_->last_tick_at = now;
     run_->ticked = true;
     if (t.command() == wire::TICK_END) {
       EndRun("end of run");
@@ -195,7 +214,7 @@ void AgentNode::HandleTicks() {
 void AgentNode::HandleStates() {
   // Between runs the samples stay in the reader: a peer's state 0 may come
   // before our assignment does.
-  if (!run_) return;
+  if (!run_ || !state_reader_) return;
   const std::string own_prefix = participant_->prefix();
   state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo& info) {
     const std::string source = dds::PrefixOf(info.publication_handle);
@@ -224,7 +243,7 @@ void AgentNode::MaybeStep() {
   for (std::uint32_t id : r.pending->active()) {
     if (id == r.slot) {
       self_active = true;
-    } else if (at.count(id) == 0) {
+    } else if (!r.hub && at.count(id) == 0) {
       return;  // still waiting for a peer's state k
     }
   }
@@ -233,13 +252,27 @@ void AgentNode::MaybeStep() {
     return;
   }
   // The states at k as the lockstep sees them: the tick's active agents with
-  // their published state, everyone else inactive (not observed).
-  std::vector<core::AgentState> at_k(r.scenario.agents.size());
-  for (std::uint32_t i = 0; i < at_k.size(); ++i) {
-    at_k[i].id = i;
-    at_k[i].status = core::AgentStatus::kLost;
+  // their published state (hub: their sensed part, all that sensing reads),
+  // everyone else inactive (not observed).
+  std::vector<core::AgentState> at_k;
+  if (r.hub) {
+    try {
+      at_k = core::StatesFromSensed(dds::FromWire(r.pending->sensed()), r.scenario.agents.size(), r.own);
+    } catch (const std::invalid_argument& e) {
+      // The snapshot disagrees with our own state: not a tick of our world.
+      log().error("tick {} rejected: {}", k, e.what());
+      r.rejects.Count(dds::Reject::kBadValue);
+      r.pending.reset();
+      return;
+    }
+  } else {
+    at_k.resize(r.scenario.agents.size());
+    for (std::uint32_t i = 0; i < at_k.size(); ++i) {
+      at_k[i].id = i;
+      at_k[i].status = core::AgentStatus::kLost;
+    }
+    for (std::uint32_t id : r.pending->active()) at_k[id] = id == r.slot ? r.own : at[id];
   }
-  for (std::uint32_t id : r.pending->active()) at_k[id] = id == r.slot ? r.own : at[id];
   const auto t0 = Clock::now();
   core::StepOutput out = r.controller->Step(r.own, core::ObservationsFor(r.scenario, at_k, r.slot));
   const double compute_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -268,7 +301,7 @@ void AgentNode::EndRun(const char* why) {
 std::optional<int> AgentNode::CheckWorld() {
   const bool world_matched = !world_prefix_.empty() && tick_reader_->matched().Has(world_prefix_);
   if (world_matched && tick_reader_->alive_writers() > 0) world_seen_alive_ = true;
-  const double limit_s = run_ && run_->ticked ? options_.world_timeout_s : options_.start_timeout_s;
+  const double limit_s = run_ && run_->ticked ? run_->world_deadline->deadline_s() : options_.start_timeout_s;
   if (run_ && Clock::now() - run_->last_tick_at > Seconds(limit_s)) {
     log().error("no tick from the world for {:.1f} s in run {:016x}: world lost, exiting", limit_s,
                 run_->run_id);

@@ -1,10 +1,14 @@
 // One UAV process over DDS (ARCHITECTURE.md §2). It announces itself on
 // uavsim/join, takes the run the world assigns it (slot, seed, scenario
-// YAML), publishes its state 0, and then for every tick k: waits until it
-// holds state k of every agent in the tick's active set (from uavsim/state,
-// never from the world), runs core::AgentController::Step, publishes state
-// k+1. Serves runs one after another until told to shut down. Exits by
-// itself when the world is gone.
+// YAML, delivery), publishes its state 0, and then for every tick k: with
+// hub delivery senses from the snapshot tick k carries (the others' ids and
+// positions at k, core::SensedSnapshot); with peer-to-peer delivery waits
+// until it holds state k of every agent in the tick's active set from
+// uavsim/state (the reader exists only once a peer-to-peer run came). Then
+// runs core::AgentController::Step and publishes state k+1. Serves runs one
+// after another until told to shut down. Exits by itself when the world is
+// gone: no tick for the adaptive deadline (core::LossDeadline over the tick
+// intervals, world_timeout_s while fast) or the world's tick writer lost.
 #pragma once
 
 #include <chrono>
@@ -19,6 +23,7 @@
 #include <spdlog/logger.h>
 
 #include "core/agent_controller.hpp"
+#include "core/loss_deadline.hpp"
 #include "core/scenario.hpp"
 #include "dds/node_support.hpp"
 #include "dds/topics.hpp"
@@ -62,6 +67,8 @@ class AgentNode {
     Clock::time_point assigned_at;
     Clock::time_point last_tick_at;
     bool ticked = false;                // a tick of the run came
+    bool hub = true;                    // hub delivery: sense from the tick's snapshot
+    std::unique_ptr<core::LossDeadline> world_deadline;  // over the intervals between ticks
     std::optional<wire::Tick> pending;  // tick waiting for states
     // step -> agent id -> state of that step (others only).
     std::map<std::uint64_t, std::map<std::uint32_t, core::AgentState>> states;

@@ -31,7 +31,7 @@ struct RunDistributedArgs {
   std::string record_path;                 // --record: the monitor writes this SQLite run record instead
   int verbosity = 0;                       // -v (repeatable): children's log level
   double join_timeout_s = 30.0;            // --join-timeout-s
-  double lost_deadline_s = 2.0;            // --lost-deadline-s
+  double lost_deadline_s = 1.5;            // --lost-deadline-s (the floor of the world's adaptive deadline)
   double grace_s = 3.0;                    // SIGTERM -> SIGKILL grace period
   dds::NodeOptions node;                   // --profiles, ...: forwarded to every child
   // Monte Carlo (uavsim montecarlo): the same processes serve `runs` runs,

@@ -87,6 +87,21 @@ core::Decision DecisionFromWire(const wire::State& s) {
   return d;
 }
 
+std::vector<wire::SensedAgent> ToWire(const std::vector<core::SensedAgent>& sensed) {
+  std::vector<wire::SensedAgent> out(sensed.size());
+  for (std::size_t i = 0; i < sensed.size(); ++i) {
+    out[i].agent_id(sensed[i].id);
+    out[i].position_enu_m(V(sensed[i].position_enu_m));
+  }
+  return out;
+}
+
+std::vector<core::SensedAgent> FromWire(const std::vector<wire::SensedAgent>& sensed) {
+  std::vector<core::SensedAgent> out(sensed.size());
+  for (std::size_t i = 0; i < sensed.size(); ++i) out[i] = {sensed[i].agent_id(), V(sensed[i].position_enu_m())};
+  return out;
+}
+
 wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_t step,
                    double compute_time_s, const core::Decision* decision) {
   wire::State w;

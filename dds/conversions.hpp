@@ -5,11 +5,13 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "uavsim.h"
 
 #include "core/agent_controller.hpp"
 #include "core/run_tracker.hpp"
+#include "core/sensed_snapshot.hpp"
 #include "core/state.hpp"
 
 namespace uavsim::dds {
@@ -19,6 +21,10 @@ wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_
 core::AgentState FromWire(const wire::State& s);
 // The decision a state sample carries (that of the step that led to it).
 core::Decision DecisionFromWire(const wire::State& s);
+
+// Hub delivery's sensed snapshot (positions bit for bit).
+std::vector<wire::SensedAgent> ToWire(const std::vector<core::SensedAgent>& sensed);
+std::vector<core::SensedAgent> FromWire(const std::vector<wire::SensedAgent>& sensed);
 
 wire::Event ToWire(const core::Event& e, std::uint64_t run_id);
 core::Event FromWire(const wire::Event& e);

@@ -82,6 +82,14 @@ std::optional<Reject> CheckTick(const wire::Tick& t, std::uint64_t run_id, std::
     if (t.active()[i] >= agent_count) return Reject::kUnknownAgent;
     if (i > 0 && t.active()[i] <= t.active()[i - 1]) return Reject::kBadValue;
   }
+  // Hub delivery: the snapshot lists exactly the active agents, in order.
+  if (!t.sensed().empty()) {
+    if (t.sensed().size() != t.active().size()) return Reject::kBadValue;
+    for (std::size_t i = 0; i < t.sensed().size(); ++i) {
+      if (t.sensed()[i].agent_id() != t.active()[i]) return Reject::kBadValue;
+      if (!IsFinite(t.sensed()[i].position_enu_m())) return Reject::kNonFinite;
+    }
+  }
   return std::nullopt;
 }
 

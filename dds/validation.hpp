@@ -68,7 +68,8 @@ std::optional<Reject> CheckDecision(const wire::StepDecision& d, std::uint32_t a
 // State samples of run `run_id` with `agent_count` agents.
 std::optional<Reject> CheckState(const wire::State& s, std::uint64_t run_id, std::uint32_t agent_count,
                                  StepWindow window);
-// Ticks of run `run_id` (active ids < agent_count, strictly increasing).
+// Ticks of run `run_id` (active ids < agent_count, strictly increasing; a
+// hub delivery snapshot, if any, lists exactly the active ids with finite positions).
 std::optional<Reject> CheckTick(const wire::Tick& t, std::uint64_t run_id, std::uint32_t agent_count);
 std::optional<Reject> CheckEvent(const wire::Event& e, std::uint64_t run_id, std::uint32_t agent_count);
 std::optional<Reject> CheckOutcome(const wire::Outcome& o);

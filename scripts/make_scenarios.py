@@ -80,7 +80,22 @@ def sphere(n, seed, radius=250.0, speed=18.0):
     return agents
 
 
+# ---- Swarm scale (issue 11) ---------------------------------------------------
+# Rings of 64 and 128 agents for the swarm tests and benchmarks, 39 m apart
+# on the ring, meeting in the centre (every agent avoids dozens of others),
+# 240 steps. Written on demand into a build or test directory
+# (`make_scenarios.py --swarm OUTDIR`), never committed.
+def swarm(outdir):
+    for n, radius in ((64, 400.0), (128, 800.0)):
+        write(outdir, f"ring_{n}", f"{n} agents on a {radius:g} m ring, flying to the opposite side",
+              ring(n, radius=radius, wp_radius=1.5 * radius), duration_s=60)
+# ---- end of swarm scale ----------------------------------------------------------
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--swarm":
+        swarm(sys.argv[2])
+        return
     outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "config", "scenarios")
     for n in (4, 8, 16):
         write(outdir, f"ring_{n}", f"{n} agents 360/{n} degrees apart on a 250 m ring, flying to the opposite side", ring(n))

@@ -38,8 +38,19 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--start-timeout-s", options.start_timeout_s, "wait this long for every agent's state 0")
       ->check(CLI::PositiveNumber);
-  app.add_option("--lost-deadline-s", options.lost_deadline_s, "declare an agent lost after this silence")
+  app.add_option("--lost-deadline-s", options.lost_deadline_s,
+                 "declare an agent lost after this silence while steps are fast (the deadline's floor)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--lost-deadline-factor", options.lost_deadline_factor,
+                 "under load the deadline is this many times the slowest of the last 64 steps")
+      ->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--lost-deadline-max-s", options.lost_deadline_max_s, "the deadline never exceeds this")
+      ->check(CLI::PositiveNumber);
+  std::string delivery = "hub";
+  app.add_option("--delivery", delivery,
+                 "how agents get the states they sense: hub (the tick carries the snapshot, N deliveries a step) "
+                 "or p2p (every agent reads every state, N^2)")
+      ->check(CLI::IsMember({"hub", "p2p"}));
   app.add_flag("--keep-agents", options.keep_agents, "do not send the shutdown command at exit");
   app.add_flag("--progress", options.progress, "print 'progress STEP TOTAL' lines on stdout");
   try {
@@ -49,6 +60,7 @@ int main(int argc, char** argv) {
     return e.get_exit_code() == 0 ? 0 : 2;
   }
   options.realtime = mode == "realtime";
+  options.hub_delivery = delivery == "hub";
 
   uavsim::core::Scenario scenario;
   try {

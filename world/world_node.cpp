@@ -96,7 +96,8 @@ int WorldNode::Run() {
 }
 
 void WorldNode::PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s,
-                            const std::vector<std::uint32_t>& active, wire::TickCommand command) {
+                            const std::vector<std::uint32_t>& active, wire::TickCommand command,
+                            const std::vector<core::SensedAgent>& sensed) {
   wire::Tick t;
   t.run_id(run_id);
   t.step(k);
@@ -104,6 +105,7 @@ void WorldNode::PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s
   t.step_count(scenario_.StepCount());
   t.active(active);
   t.command(command);
+  t.sensed(dds::ToWire(sensed));
   tick_writer_->Write(t);
 }
 
@@ -151,7 +153,8 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
     });
     if (remaining == 0) break;
     if (stop_->requested()) return false;
-    // A participant that left, or whose writer lost liveliness, will not answer.
+    // A participant that left (clean exit, or its 5 s lease expired after a
+    // SIGKILL) will not answer.
     bool gone = false;
     for (std::uint32_t id : expect) {
       if (have[id]) continue;

@@ -1,8 +1,12 @@
 // The world process: the clock of a distributed run (ARCHITECTURE.md §2).
 // Admits the agents that joined, assigns slots, then drives core::Lockstep:
-// tick k goes out once it holds state k of every active agent (it never
-// relays states), an agent silent past the deadline (or whose writer lost
-// liveliness) is declared lost, events and the outcome are published.
+// tick k goes out once it holds state k of every active agent. With hub
+// delivery (the default) tick k carries the sensed snapshot of step k (ids
+// and positions copied bit for bit from the agents' states, never altered);
+// with peer-to-peer delivery agents read each other's states and the tick
+// names only who steps. An agent silent past the adaptive deadline
+// (core::LossDeadline) or whose participant is gone is declared lost;
+// events and the outcome are published.
 #pragma once
 
 #include <chrono>
@@ -15,6 +19,7 @@
 #include <spdlog/logger.h>
 
 #include "core/run_tracker.hpp"
+#include "core/sensed_snapshot.hpp"
 #include "core/scenario.hpp"
 #include "dds/node_support.hpp"
 #include "dds/topics.hpp"
@@ -34,7 +39,13 @@ struct WorldOptions {
   double speed = 1.0;              // real-time factor (ticks every dt/speed)
   double join_timeout_s = 30.0;
   double start_timeout_s = 10.0;   // for every agent's state 0 after assignment
-  double lost_deadline_s = 2.0;    // an active agent silent this long is lost
+  // An active agent silent past the deadline is lost: lost_deadline_s while
+  // steps are fast, lost_deadline_factor x the slowest of the last 64 steps
+  // when the machine is slow, at most lost_deadline_max_s (core::LossDeadline).
+  double lost_deadline_s = 1.5;
+  double lost_deadline_factor = 10.0;
+  double lost_deadline_max_s = 60.0;
+  bool hub_delivery = true;        // false: peer-to-peer (every agent reads every state)
   bool keep_agents = false;        // no shutdown command at exit
   bool progress = false;           // "progress K TOTAL" lines on stdout
 };
@@ -65,8 +76,9 @@ class WorldNode {
   bool Collect(std::uint64_t run_id, std::uint64_t step, const std::vector<std::uint32_t>& expect,
                Clock::time_point deadline, std::vector<core::AgentState>& got,
                std::vector<std::uint32_t>& missing, std::vector<double>& compute_s);
+  // `sensed` (hub delivery, step ticks only): the snapshot of step k.
   void PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s, const std::vector<std::uint32_t>& active,
-                   wire::TickCommand command);
+                   wire::TickCommand command, const std::vector<core::SensedAgent>& sensed = {});
   void PublishEvents(std::uint64_t run_id, const std::vector<core::Event>& events);
   void Progress(std::uint64_t k, bool force);
   void Shutdown();

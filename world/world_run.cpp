@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/loss_deadline.hpp"
 #include "core/simulator.hpp"
 #include "dds/conversions.hpp"
 #include "world/world_node.hpp"
@@ -32,9 +33,10 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
   slot_prefix_.assign(n, std::string());
   run_rejects_.Reset();
   for (std::size_t i = 0; i < agents.size(); ++i) slot_prefix_[plan[i]] = agents[i].prefix;
-  // Every state writer should reach: each agent's reader (its own included:
-  // Fast DDS matches endpoints of one participant), the world, the monitors.
-  const std::uint32_t readers_expected = n + 1 + options_.monitors;
+  // Every state writer should reach the world and the monitors, and with
+  // peer-to-peer delivery each agent's reader (its own included: Fast DDS
+  // matches endpoints of one participant).
+  const std::uint32_t readers_expected = (options_.hub_delivery ? 0 : n) + 1 + options_.monitors;
   for (std::size_t i = 0; i < agents.size(); ++i) {
     wire::Assign a;
     a.instance_id(agents[i].instance_id);
@@ -46,6 +48,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
     a.agent_count(n);
     a.state_readers_expected(readers_expected);
     a.slot_participants(slot_prefix_);
+    a.delivery(options_.hub_delivery ? wire::DELIVERY_HUB : wire::DELIVERY_P2P);
     assign_writer_->Write(a);
     admission_.MarkBusy(agents[i].instance_id);
     log().info("run {:016x}: slot {} ('{}') -> {}", run_id, plan[i], scenario_.agents[plan[i]].name,
@@ -83,6 +86,9 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
   }
   log().info("run {:016x} started: seed {}, {} agents", run_id, seed, n - missing.size());
 
+  core::LossDeadline deadline({options_.lost_deadline_s, options_.lost_deadline_factor,
+                               std::max(options_.lost_deadline_max_s, options_.lost_deadline_s), 64});
+  double longest_deadline_s = deadline.deadline_s();
   const auto wall_start = Clock::now();
   const double tick_period_s = scenario_.dt_s / options_.speed;
   while (!lockstep.finished() && !interrupted) {
@@ -92,10 +98,22 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
       const auto due = wall_start + Secs(static_cast<double>(k) * tick_period_s);
       while (Clock::now() < due && !stop_->requested()) wakeup_.WaitUntil(due);
     }
-    PublishTick(run_id, k, lockstep.time_s(), active, wire::TICK_STEP);
-    if (!Collect(run_id, k + 1, active, Clock::now() + Secs(options_.lost_deadline_s), got, missing, compute_s)) {
+    PublishTick(run_id, k, lockstep.time_s(), active, wire::TICK_STEP,
+                options_.hub_delivery ? core::SensedSnapshot(lockstep.states()) : std::vector<core::SensedAgent>{});
+    const auto ticked_at = Clock::now();
+    const double deadline_s = deadline.deadline_s();
+    longest_deadline_s = std::max(longest_deadline_s, deadline_s);
+    if (!Collect(run_id, k + 1, active, ticked_at + Secs(deadline_s), got, missing, compute_s)) {
       interrupted = true;
       break;
+    }
+    // Only complete steps teach the deadline: the step an agent died in says
+    // nothing about how slow the machine is.
+    if (missing.empty()) deadline.Observe(std::chrono::duration<double>(Clock::now() - ticked_at).count());
+    for (std::uint32_t id : missing) {
+      log().warn("agent {}: no state {} within {:.2f} s of tick {} (loss deadline: floor {:.2f} s, slowest recent "
+                 "step {:.3f} s)",
+                 id, k + 1, deadline_s, k, options_.lost_deadline_s, deadline.slowest_recent_s());
     }
     for (std::uint32_t id : missing) {
       PublishEvents(run_id, {lockstep.MarkLost(id)});
@@ -131,8 +149,10 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
              "{} lost, state hash {:016x}, {:.3f} s wall ({:.0f} steps/s)",
              run_id, core::ToString(outcome.end_reason), outcome.steps, outcome.duration_s, outcome.collisions,
              outcome.waypoints_reached, outcome.waypoints_total, lost, outcome.state_hash, wall_s, steps_per_s);
-  log().info("run {:016x}: rejected state samples: {} (from {} sources)", run_id, run_rejects_.Summary(),
-             run_rejects_.sources());
+  log().info("run {:016x}: rejected state samples: {} (from {} sources); {} delivery, longest loss deadline "
+             "{:.2f} s",
+             run_id, run_rejects_.Summary(), run_rejects_.sources(), options_.hub_delivery ? "hub" : "peer-to-peer",
+             longest_deadline_s);
   std::printf("outcome run=%016" PRIx64 " scenario=%s seed=%" PRIu64 " steps=%" PRIu64
               " duration_s=%.3f collisions=%u waypoints=%u/%u lost=%u end=%s state_hash=%016" PRIx64
               " wall_s=%.3f steps_per_s=%.1f rejected=%llu\n",

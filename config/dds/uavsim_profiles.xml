@@ -9,13 +9,16 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <!-- Discovery bounded under ~1 s (FASTDDS_NOTES.md); a killed peer is
-         dropped when its 5 s lease expires (liveliness reports it earlier). -->
+         dropped when its 5 s lease expires. Every participant announces
+         itself to every other one each leaseAnnouncement (multicast: N^2
+         receptions); 1 s (five per lease) halves that against 0.5 s, which
+         mattered at 64-128 participants on 2 cores (docs/PERFORMANCE.md). -->
     <participant profile_name="uavsim.participant">
       <rtps>
         <builtin>
           <discovery_config>
             <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+            <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
             <initialAnnouncements>
               <count>10</count>
               <period><sec>0</sec><nanosec>100000000</nanosec></period>
@@ -53,7 +56,7 @@
             <!-- Ping the servers every 0.2 s until matched (default 0.45 s). -->
             <clientAnnouncementPeriod><sec>0</sec><nanosec>200000000</nanosec></clientAnnouncementPeriod>
             <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+            <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>
@@ -66,7 +69,7 @@
         <builtin>
           <discovery_config>
             <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+            <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
             <initialAnnouncements>
               <count>10</count>
               <period><sec>0</sec><nanosec>100000000</nanosec></period>
@@ -210,11 +213,13 @@
              periodic heartbeat below repairs a loss within ~0.1 s. -->
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
-        </liveliness>
+        <!-- No writer liveliness on states (the default: AUTOMATIC, infinite
+             lease). An AUTOMATIC lease makes every agent's participant assert
+             liveliness to every other participant each announcement period
+             (N^2 messages, 67 000/s at 128 agents for 0.25 s), and it did not
+             report a SIGKILLed agent faster than the world's deadline anyway.
+             Loss detection: the world's adaptive deadline and the 5 s
+             participant lease (world/, docs/PERFORMANCE.md). -->
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -231,10 +236,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
-        </liveliness>
       </qos>
     </data_reader>
 
