@@ -1,0 +1,47 @@
+#include "dds/world_watchdog.hpp"
+
+#include <algorithm>
+
+namespace uavsim::dds {
+
+namespace {
+core::LossDeadlineConfig TickDeadline(double world_timeout_s) {
+  core::LossDeadlineConfig c;
+  c.floor_s = world_timeout_s;
+  c.factor = 10.0;
+  c.ceiling_s = std::max(60.0, world_timeout_s);
+  c.window_steps = 64;
+  return c;
+}
+}  // namespace
+
+WorldWatchdog::WorldWatchdog(double world_timeout_s, double start_timeout_s)
+    : world_timeout_s_(world_timeout_s), start_timeout_s_(start_timeout_s), deadline_(TickDeadline(world_timeout_s)) {}
+
+void WorldWatchdog::Forget() {
+  pinned_.clear();
+  seen_alive_ = false;
+}
+
+void WorldWatchdog::RunStarted(Clock::time_point now) {
+  in_run_ = true;
+  ticked_ = false;
+  last_tick_at_ = now;
+  deadline_ = core::LossDeadline(TickDeadline(world_timeout_s_));
+}
+
+void WorldWatchdog::Ticked(Clock::time_point now) {
+  if (ticked_ && now > last_tick_at_) deadline_.Observe(std::chrono::duration<double>(now - last_tick_at_).count());
+  ticked_ = true;
+  last_tick_at_ = now;
+}
+
+WorldWatchdog::Verdict WorldWatchdog::Check(Clock::time_point now, bool world_matched, int alive_writers) {
+  world_matched = world_matched && !pinned_.empty();
+  if (world_matched && alive_writers > 0) seen_alive_ = true;
+  if (in_run_ && now - last_tick_at_ > std::chrono::duration<double>(limit_s())) return Verdict::kSilent;
+  if (seen_alive_ && (!world_matched || alive_writers == 0)) return Verdict::kGone;
+  return Verdict::kFine;
+}
+
+}  // namespace uavsim::dds
