@@ -18,6 +18,8 @@ add_library(uavsim_core
   simulator.cpp
   statistics.cpp
   separation_assembler.cpp
+  sensed_snapshot.cpp
+  loss_deadline.cpp
   hex.cpp
 )
 target_include_directories(uavsim_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,22 @@
 #include "dds/world_watchdog.hpp"
 
+#include <algorithm>
+
 namespace uavsim::dds {
+
+namespace {
+core::LossDeadlineConfig TickDeadline(double world_timeout_s) {
+  core::LossDeadlineConfig c;
+  c.floor_s = world_timeout_s;
+  c.factor = 10.0;
+  c.ceiling_s = std::max(60.0, world_timeout_s);
+  c.window_steps = 64;
+  return c;
+}
+}  // namespace
+
+WorldWatchdog::WorldWatchdog(double world_timeout_s, double start_timeout_s)
+    : world_timeout_s_(world_timeout_s), start_timeout_s_(start_timeout_s), deadline_(TickDeadline(world_timeout_s)) {}
 
 void WorldWatchdog::Forget() {
   pinned_.clear();
@@ -11,9 +27,11 @@ void WorldWatchdog::RunStarted(Clock::time_point now) {
   in_run_ = true;
   ticked_ = false;
   last_tick_at_ = now;
+  deadline_ = core::LossDeadline(TickDeadline(world_timeout_s_));
 }
 
 void WorldWatchdog::Ticked(Clock::time_point now) {
+  if (ticked_ && now > last_tick_at_) deadline_.Observe(std::chrono::duration<double>(now - last_tick_at_).count());
   ticked_ = true;
   last_tick_at_ = now;
 }
