@@ -1,5 +1,6 @@
 #include "core/avoidance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -56,8 +57,10 @@ AvoidanceResult EvaluateLiteral(const IVec3& s, const IVec3& c, const IVec3& va,
     r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * RightOf(va.Mid()));
     r.head_on = true;
   } else {
-    // Eq. 10 as written: share [r_res] / |[r_m]| (-[r_m]).
-    r.correction_m = (share * r.r_res_m / miss_norm) * (-r.miss_m);
+    // Eq. 10: share [r_res] / |[r_m]| (-[r_m]) = share [r_res] (-[r_m]/|[r_m]|),
+    // the unit vector enclosed as one function (UnitVector), not as a box
+    // over a norm that is independent of it.
+    r.correction_m = (share * r.r_res_m) * (-UnitVector(r.miss_m));
   }
   r.avoidance_m = va * tau_geom + r.correction_m;  // Eq. 11
   return r;
@@ -96,6 +99,37 @@ IVec3 MissVector(const IVec3& s, const IVec3& c) {
     const Interval thales = *sv[i] * Interval(0.5) + Interval(-1.0, 1.0) * half_norm;
     const Interval both = Intersect(cross_form, thales);
     out[i] = both.IsEmpty() ? thales : both;
+  }
+  return {out[0], out[1], out[2]};
+}
+
+IVec3 UnitVector(const IVec3& r) {
+  // f = x / sqrt(x^2 + y^2 + z^2) grows with x; for x >= 0 it falls as
+  // |y|, |z| grow, for x <= 0 it rises. So its extremes over the box are at
+  // x = lo or hi with |y|, |z| at their smallest or largest (mig or mag).
+  const Interval* v[3] = {&r.x, &r.y, &r.z};
+  Interval out[3];
+  for (int i = 0; i < 3; ++i) {
+    const Interval& x = *v[i];
+    const Interval& y = *v[(i + 1) % 3];
+    const Interval& z = *v[(i + 2) % 3];
+    const auto f = [](double xv, double yv, double zv) {
+      const Interval n2 = Sqr(Interval(xv)) + Sqr(Interval(yv)) + Sqr(Interval(zv));
+      return Interval(xv) / Sqrt(n2);
+    };
+    Interval lo = Interval(-1.0), hi = Interval(1.0);
+    if (x.IsBounded() && y.IsBounded() && z.IsBounded()) {
+      if (x.lo() != 0.0 || y.Mag() > 0.0 || z.Mag() > 0.0) {
+        lo = x.lo() >= 0.0 ? f(x.lo(), y.Mag(), z.Mag()) : f(x.lo(), y.Mig(), z.Mig());
+      }
+      if (x.hi() != 0.0 || y.Mag() > 0.0 || z.Mag() > 0.0) {
+        hi = x.hi() > 0.0 ? f(x.hi(), y.Mig(), z.Mig()) : f(x.hi(), y.Mag(), z.Mag());
+      }
+    }
+    // 0/0 (the box touches the origin on the other axes) leaves [-1, 1].
+    const double l = lo.IsEmpty() ? -1.0 : lo.lo();
+    const double h = hi.IsEmpty() ? 1.0 : hi.hi();
+    out[i] = Interval(std::max(-1.0, l), std::min(1.0, std::max(h, std::max(-1.0, l))));
   }
   return {out[0], out[1], out[2]};
 }

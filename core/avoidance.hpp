@@ -47,6 +47,11 @@ Interval TimeToClosestApproach(const IVec3& s, const IVec3& c);
 // An enclosure of {c x (S x c) / |c|^2 : S in [S], c in [c]}.
 IVec3 MissVector(const IVec3& s, const IVec3& c);
 
+// An enclosure of {r / |r| : r in [r]} (Eq. 10's direction), per component
+// from the monotonicity of x / |r|: within [-1, 1], and [-1, 1] where the
+// box touches the origin.
+IVec3 UnitVector(const IVec3& r);
+
 // Whether an avoidance box [U] gives a usable heading set: bounded, and its
 // heading interval relative to the flight direction (yaw, pitch) is not the
 // whole circle (it neither touches the origin nor straddles the backward

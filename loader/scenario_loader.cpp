@@ -17,7 +17,7 @@ using kit::MapReader;
 using kit::Reader;
 
 core::AlgorithmConfig ReadAlgorithm(Reader& r, const Field& f) {
-  const MapReader m(r, f, {"preset", "sensor", "estimator", "avoidance", "control"});
+  const MapReader m(r, f, {"preset", "sensor", "estimator", "avoidance", "control", "process_noise"});
   core::AlgorithmConfig a;
   // The preset sets every default first, whatever the key order in the file.
   if (auto x = m.Get("preset")) {
@@ -33,6 +33,7 @@ core::AlgorithmConfig ReadAlgorithm(Reader& r, const Field& f) {
   if (auto x = m.Get("estimator")) schema::ReadKeys(r, *x, schema::EstimatorKeys(), a.estimator);
   if (auto x = m.Get("avoidance")) schema::ReadKeys(r, *x, schema::AvoidanceKeys(), a.avoidance);
   if (auto x = m.Get("control")) schema::ReadKeys(r, *x, schema::ControlKeys(), a.control);
+  if (auto x = m.Get("process_noise")) schema::ReadKeys(r, *x, schema::ProcessNoiseKeys(), a.process_noise);
   return a;
 }
 

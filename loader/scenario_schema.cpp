@@ -37,7 +37,7 @@ const std::vector<Key<core::EstimatorConfig>>& EstimatorKeys() {
   using S = core::EstimatorConfig;
   using M = core::VelocityEstimatorMode;
   static const std::vector<Key<S>> keys = {
-      Choice("mode", &S::mode, {M::kPaperDifference, M::kSetMembership}),
+      Choice("mode", &S::mode, {M::kPaperDifference, M::kMidpointDifference, M::kSetMembership}),
       Integer("window_samples", &S::window_samples, 1, 100),
       Real("rel_accel_bound_mps2", &S::rel_accel_bound_mps2, Range::kNonNegative),
   };
@@ -59,7 +59,10 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Choice("empty_policy", &S::empty_policy, {EmptyIntersectionPolicy::kStop, EmptyIntersectionPolicy::kSkip}),
       Choice("correction", &S::correction, {CorrectionForm::kLiteral, CorrectionForm::kConservative}),
       Real("head_on_fraction", &S::head_on_fraction, Range::kNonNegative),
-      Real("tau_horizon_s", &S::tau_horizon_s, Range::kPositive),
+      Real("tau_horizon_s", &S::tau_horizon_s, Range::kNonNegative),  // 0 = none
+      Choice("miss_form", &S::miss_form, {core::MissForm::kCrossProduct, core::MissForm::kSum}),
+      Choice("negative_tau", &S::negative_tau, {core::NegativeTau::kClip, core::NegativeTau::kKeep}),
+      Choice("unusable_set", &S::unusable_set, {core::UnusableSet::kDiscard, core::UnusableSet::kWholeCircle}),
   };
   return keys;
 }
@@ -74,6 +77,15 @@ const std::vector<Key<core::ControlConfig>>& ControlKeys() {
       Real("max_yaw_accel_radps2", &S::max_yaw_accel_radps2, Range::kPositive),
       Real("max_rate_radps", &S::max_rate_radps, Range::kPositive),
       Real("max_pitch_rad", &S::max_pitch_rad, Range::kPositive),
+  };
+  return keys;
+}
+
+const std::vector<Key<core::ProcessNoiseConfig>>& ProcessNoiseKeys() {
+  using S = core::ProcessNoiseConfig;
+  static const std::vector<Key<S>> keys = {
+      Real("position_sigma_m", &S::position_sigma_m, Range::kNonNegative),
+      Real("attitude_sigma_rad", &S::attitude_sigma_rad, Range::kNonNegative),
   };
   return keys;
 }

@@ -1,5 +1,5 @@
 // The keys of the scenario's flat option structs (algorithm.sensor,
-// .estimator, .avoidance, .control, and perturbation), each declared once
+// .estimator, .avoidance, .control, .process_noise, and perturbation), each declared once
 // with its name, member, range rule and written form; the scenario reader
 // (scenario_loader.cpp) and the writer (scenario_writer.cpp) both walk these
 // tables, so a key cannot be read but not written, or the other way round.
@@ -58,6 +58,7 @@ const std::vector<Key<core::SensorConfig>>& SensorKeys();
 const std::vector<Key<core::EstimatorConfig>>& EstimatorKeys();
 const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys();
 const std::vector<Key<core::ControlConfig>>& ControlKeys();
+const std::vector<Key<core::ProcessNoiseConfig>>& ProcessNoiseKeys();
 const std::vector<Key<core::PerturbationConfig>>& PerturbationKeys();
 
 // Reads the mapping `f` into `out`: a key not in `keys` is an error, a key

@@ -37,6 +37,8 @@ std::string ScenarioToYaml(const core::Scenario& s) {
   schema::WriteKeys(y, "    ", schema::AvoidanceKeys(), a.avoidance);
   line("  ", "control", "");
   schema::WriteKeys(y, "    ", schema::ControlKeys(), a.control);
+  line("  ", "process_noise", "");
+  schema::WriteKeys(y, "    ", schema::ProcessNoiseKeys(), a.process_noise);
   line("", "perturbation", "");
   schema::WriteKeys(y, "  ", schema::PerturbationKeys(), s.perturbation);
   line("", "agents", s.agents.empty() ? "[]" : "");

@@ -12,6 +12,7 @@
 #include "core/avoidance.hpp"
 #include "core/config.hpp"
 #include "core/dynamics.hpp"
+#include "core/resolution.hpp"
 #include "core/velocity_estimator.hpp"
 
 namespace uavsim::core {
@@ -78,7 +79,9 @@ TEST(PaperEq4, CrossProductFormIsTighterThanTheSumForm) {
     EXPECT_TRUE(cross.Contains(Eigen::Vector3d(20, 20, 0)));
     EXPECT_LT(cross.x.Width(), sum.x.Width()) << half_width;
     EXPECT_LT(cross.y.Width(), sum.y.Width()) << half_width;
-    if (half_width <= 1.2) EXPECT_GT(cross.x.lo(), 0.0) << half_width;
+    if (half_width <= 1.2) {
+      EXPECT_GT(cross.x.lo(), 0.0) << half_width;
+    }
   }
 }
 
@@ -88,6 +91,44 @@ TEST(PaperEq4, BoundedEvenIfTheVelocityBoxContainsZero) {
   const IVec3 rm = MissVector(s, c);
   EXPECT_TRUE(rm.IsBounded());  // |r_m| <= |S|: the sphere on the diameter 0..S
   for (const Interval* i : {&rm.x, &rm.y, &rm.z}) EXPECT_LE(i->Mag(), Norm(s).hi() + 1e-9);
+}
+
+// Eq. 10's direction [r_m] / |[r_m]|, enclosed as one function.
+TEST(PaperEq10, UnitVectorContainsEveryPointResultAndStaysInTheUnitBox) {
+  std::mt19937_64 gen(10);
+  std::uniform_real_distribution<double> pos(-20.0, 20.0), wide(0.0, 8.0);
+  for (int trial = 0; trial < 400; ++trial) {
+    const IVec3 r = IVec3::Around({pos(gen), pos(gen), 0.2 * pos(gen)}, wide(gen));
+    const IVec3 u = UnitVector(r);
+    for (const Interval* i : {&u.x, &u.y, &u.z}) {
+      ASSERT_GE(i->lo(), -1.0);
+      ASSERT_LE(i->hi(), 1.0);
+    }
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::Vector3d p = Draw(r, gen);
+      if (p.norm() < 1e-9) continue;
+      ASSERT_TRUE(u.Contains(p.normalized())) << "trial " << trial << ": " << p.normalized().transpose();
+    }
+  }
+  // A box away from the origin: much tighter than [r] / |[r]|.
+  const IVec3 r = IVec3::Around({3, 0, 0}, 1.5);
+  const IVec3 u = UnitVector(r);
+  EXPECT_NEAR(u.x.lo(), 1.5 / std::sqrt(3 * 1.5 * 1.5), 1e-12);  // the corner (1.5, 1.5, 1.5)
+  EXPECT_EQ(u.x.hi(), 1.0);                                       // (4.5, 0, 0)
+  EXPECT_LT(u.x.Width(), (r / Norm(r)).x.Width());
+}
+
+TEST(PaperEq10, CorrectionPointsAwayFromTheClosestApproach) {
+  // Obstacle ahead and 3 m to the right (east) of a north-bound agent,
+  // closing head-on: the agent's correction is to the left (west), and its
+  // avoidance set gives a left turn (positive heading change).
+  const AvoidanceResult r = EvaluateObstacle(
+      {IVec3::Around({3, 100, 0}, 0.5), IVec3::Around({0, -36, 0}, 0.5), Interval(2.4, 2.6)},
+      {IVec3::Around({0, 18, 0}, 0.5), 2.5}, PaperAvoidance());
+  ASSERT_TRUE(r.conflict);
+  EXPECT_LT(r.correction_m.x.Mid(), 0.0);
+  ASSERT_TRUE(UsableSet(r.avoidance_m, M_PI / 2, 0.0));
+  EXPECT_GT(ToAngles(r.avoidance_m, M_PI / 2, 0.0).heading_rad.Mid(), 0.0);
 }
 
 TEST(PaperTau, NegativeTauMeansAvoidanceCompleteNoCorrection) {

@@ -56,9 +56,10 @@ constexpr std::size_t MemberCount() {
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
 static_assert(MemberCount<core::EstimatorConfig>() == 3, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 8, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 11, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 7, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
+static_assert(MemberCount<core::ProcessNoiseConfig>() == 2, "compare the new ProcessNoiseConfig member below");
 
 void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.sensor.range_m, b.sensor.range_m);
@@ -78,6 +79,11 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.correction, b.avoidance.correction);
   EXPECT_EQ(a.avoidance.head_on_fraction, b.avoidance.head_on_fraction);
   EXPECT_EQ(a.avoidance.tau_horizon_s, b.avoidance.tau_horizon_s);
+  EXPECT_EQ(a.avoidance.miss_form, b.avoidance.miss_form);
+  EXPECT_EQ(a.avoidance.negative_tau, b.avoidance.negative_tau);
+  EXPECT_EQ(a.avoidance.unusable_set, b.avoidance.unusable_set);
+  EXPECT_EQ(a.process_noise.position_sigma_m, b.process_noise.position_sigma_m);
+  EXPECT_EQ(a.process_noise.attitude_sigma_rad, b.process_noise.attitude_sigma_rad);
   EXPECT_EQ(a.control.kp, b.control.kp);
   EXPECT_EQ(a.control.kd, b.control.kd);
   EXPECT_EQ(a.control.max_roll_accel_radps2, b.control.max_roll_accel_radps2);
@@ -206,6 +212,11 @@ Scenario Awkward() {
   a.avoidance.correction = core::CorrectionForm::kLiteral;
   a.avoidance.head_on_fraction = 0.0;
   a.avoidance.tau_horizon_s = 1e-3;
+  a.avoidance.miss_form = core::MissForm::kCrossProduct;
+  a.avoidance.negative_tau = core::NegativeTau::kClip;
+  a.avoidance.unusable_set = core::UnusableSet::kDiscard;
+  a.process_noise.position_sigma_m = 1.0 / 3.0;
+  a.process_noise.attitude_sigma_rad = 5e-324;
   a.control.kp = 0.0;
   a.control.kd = 123456789.125;
   a.control.max_roll_accel_radps2 = std::nextafter(0.05, 1.0);
@@ -292,6 +303,7 @@ TEST(ScenarioLoader, WriterWritesEveryOptionMember) {
   EXPECT_EQ(keys["algorithm.avoidance"], MemberCount<core::AvoidanceConfig>());
   EXPECT_EQ(keys["algorithm.control"], MemberCount<core::ControlConfig>());
   EXPECT_EQ(keys["perturbation"], MemberCount<core::PerturbationConfig>());
+  EXPECT_EQ(keys["algorithm.process_noise"], MemberCount<core::ProcessNoiseConfig>());
 }
 
 TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
@@ -301,7 +313,8 @@ TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
         "range_m:", "camera_sigma_rad:", "range_sigma_m:", "airspeed_sigma_mps:",
         "position_sigma_m:", "confidence_k:", "window_samples:", "rel_accel_bound_mps2:",
         "trigger:", "safety_factor:", "intersection_space:", "empty_policy:", "correction:",
-        "head_on_fraction:", "tau_horizon_s:", "kp:", "kd:", "max_roll_accel_radps2:",
+        "head_on_fraction:", "tau_horizon_s:", "miss_form:", "negative_tau:", "unusable_set:",
+        "attitude_sigma_rad:", "kp:", "kd:", "max_roll_accel_radps2:",
         "max_pitch_accel_radps2:", "max_yaw_accel_radps2:", "max_rate_radps:", "max_pitch_rad:",
         "velocity_sigma_mps:", "radius_m:", "speed_mps:", "position_enu_m:", "velocity_enu_mps:",
         "waypoints_enu_m:"}) {
@@ -411,7 +424,7 @@ std::vector<BadCase> BadCases() {
       {"BadEnum", Header("algorithm:\n  avoidance:\n    trigger: maybe\n"),
        "t.yaml:4:5: algorithm.avoidance.trigger: must be one of: sup, mid, inf (got maybe)"},
       {"BadEstimatorMode", Header("algorithm:\n  estimator: {mode: paper_difference}\n"),
-       "t.yaml:3:15: algorithm.estimator.mode: must be one of: paper-difference, set-membership"},
+       "t.yaml:3:15: algorithm.estimator.mode: must be one of: paper-difference, midpoint-difference, set-membership"},
       {"WindowSamplesNotInteger", Header("algorithm:\n  estimator:\n    window_samples: 2.5\n"),
        "t.yaml:4:5: algorithm.estimator.window_samples: must be an integer (got 2.5)"},
       {"WindowSamplesOutOfRange", Header("algorithm:\n  estimator:\n    window_samples: 101\n"),
