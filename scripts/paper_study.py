@@ -72,6 +72,8 @@ def inside(k, n, paper_k, paper_n):
 
 
 def algorithm_block(width, trigger, noise):
+    if width is None:  # the baseline: no avoidance
+        return "algorithm:\n  preset: off\n"
     _, range_sigma, estimator = width
     _, pos_w, att_w = noise
     return ("algorithm:\n"
@@ -115,7 +117,9 @@ def run_reading(uavsim, tmp, key, runs, jobs, perturb_on):
     md = os.path.join(tmp, "table.md")
     cmd = [uavsim, "montecarlo", "--in-process", "--modes", "scenario", "--runs", str(runs), "--seed", "1",
            "--jobs", str(jobs), "--markdown", md] + ([] if perturb_on else ["--no-perturb"]) + files
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"paper_study: {' '.join(cmd)} failed (exit {done.returncode}):\n{done.stderr}")
     out = {}
     with open(md) as f:
         for line in f:
@@ -240,6 +244,10 @@ def main(argv):
             perturb_on = key[2][1] > 0 or key[2][2] > 0
             results[key] = run_reading(uavsim, tmp, key, args.runs, args.jobs, perturb_on)
             print(f"[{i + 1}/{len(keys)}] {label(key)}: distance {distance(results[key]):.1f}", file=sys.stderr)
+        baselines = {}
+        for perturb in PERTURBS:
+            key = (None, "-", perturb, NOISES[0])
+            baselines[perturb] = run_reading(uavsim, tmp, key, args.runs, args.jobs, perturb[1] > 0 or perturb[2] > 0)
         ranked = sorted(keys, key=lambda k: distance(results[k]))
         best = ranked[0]
         figures = plot(uavsim, best, tmp, args.figures, args.figure_seed)
@@ -273,6 +281,14 @@ def main(argv):
             hits += inside(r["collided"], r["runs"], pk, pn) + inside(r["wp"], r["wp_total"], pw, pwn)
         clear = " / ".join(f"{res[n]['clear_min']:.2f}" for n in SCENARIOS)
         pr(f"| {rank} | {label(key)} | " + " | ".join(cells) + f" | {hits}/6 | {distance(res):.1f} | {clear} |")
+    pr()
+    pr("For scale, the same runs with avoidance off (preset `off`), per perturbation:")
+    pr()
+    pr("| perturbation | S1 collided | S2 collided | S3 collided |")
+    pr("|---|---|---|---|")
+    for perturb in PERTURBS:
+        b = baselines[perturb]
+        pr(f"| {perturb[0]} | " + " | ".join(f"{b[n]['collided']}/{b[n]['runs']}" for n in SCENARIOS) + " |")
     pr()
     full = [k for k in ranked if sum(
         inside(results[k][n]["collided"], 100 if args.runs == 100 else results[k][n]["runs"], PAPER[n][0], PAPER[n][1])
