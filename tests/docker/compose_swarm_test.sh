@@ -53,7 +53,7 @@ fail() {
 # The reference: the same scenario and seed in one process on this host.
 "$uavsim" run --in-process "$src/config/scenarios/$scenario.yaml" --seed 1 --record "$out/in-process.db" \
   >"$out/in-process.log" 2>&1 || fail "in-process run failed: $(tail -n 5 "$out/in-process.log")"
-expected=$(sed -n 's/^state hash: \([0-9a-f]*\)$/\1/p' "$out/in-process.log")
+expected=$(sed -n 's/^state hash:\{0,1\} \([0-9a-f]\{16\}\)$/\1/p' "$out/in-process.log")
 [ -n "$expected" ] || fail "no state hash in the in-process run's output"
 echo "in-process: state hash $expected"
 
