@@ -31,7 +31,7 @@ int Run(const Options& opt) {
       for (const record::RunRow& r : reader.Runs()) ids.push_back(r.run_id);
     }
     if (ids.empty()) {
-      std::cerr << "uavsim check: " << opt.record << ": the record holds no runs\n";
+      std::cerr << "uavsim: error: check: " << opt.record << ": the record holds no runs\n";
       return 2;
     }
     const std::vector<CheckResult> results = EvaluateChecks(checks, reader, ids);
@@ -64,9 +64,9 @@ int Run(const Options& opt) {
   } catch (const loader::ConfigError& e) {
     std::cerr << e.what() << "\n";
   } catch (const record::RecordError& e) {
-    std::cerr << "uavsim check: " << e.what() << "\n";
+    std::cerr << "uavsim: error: check: " << e.what() << "\n";
   } catch (const std::invalid_argument& e) {
-    std::cerr << "uavsim check: " << e.what() << "\n";
+    std::cerr << "uavsim: error: check: " << e.what() << "\n";
   }
   return 2;
 }

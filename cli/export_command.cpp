@@ -20,7 +20,7 @@ int Run(const Options& opt) {
   try {
     reader = std::make_unique<record::RecordReader>(opt.record);
   } catch (const record::RecordError& e) {
-    std::cerr << "uavsim export: " << e.what() << "\n";
+    std::cerr << "uavsim: error: export: " << e.what() << "\n";
     return 2;
   }
   try {
@@ -34,7 +34,7 @@ int Run(const Options& opt) {
       if (!out) throw record::RecordError(path.string() + ": cannot write");
     }
   } catch (const std::exception& e) {  // filesystem_error, RecordError
-    std::cerr << "uavsim export: " << e.what() << "\n";
+    std::cerr << "uavsim: error: export: " << e.what() << "\n";
     return 1;
   }
   std::cout << "exported " << record::RecordReader::Tables().size() << " tables of " << opt.record << " to "

@@ -13,6 +13,7 @@
 
 #include "cli/child_process.hpp"
 #include "cli/shm_cleanup.hpp"
+#include "core/world_report.hpp"
 #include "loader/scenario_loader.hpp"
 
 namespace uavsim::cli {
@@ -51,17 +52,6 @@ class SignalGuard {
  private:
   std::map<int, struct sigaction> old_;
 };
-
-std::map<std::string, std::string> KeyValues(const std::string& line) {
-  std::map<std::string, std::string> kv;
-  std::istringstream in(line);
-  std::string word;
-  while (in >> word) {
-    const auto eq = word.find('=');
-    if (eq != std::string::npos) kv[word.substr(0, eq)] = word.substr(eq + 1);
-  }
-  return kv;
-}
 
 const char* LogLevel(int verbosity) {
   switch (verbosity) {
@@ -180,19 +170,25 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
       std::vector<std::string> lines;
       world_open = reader.ReadSome(world.stdout_fd(), lines);
       for (const auto& line : lines) {
-        if (line.rfind("progress ", 0) == 0) {
-          if (!args.step_progress) continue;
-          unsigned long long k = 0, total = 1;
-          if (std::sscanf(line.c_str(), "progress %llu %llu", &k, &total) != 2 || total == 0) continue;
+        if (const auto progress = core::ParseProgressReport(line)) {
+          if (!args.step_progress || progress->total == 0) continue;
+          const auto k = static_cast<unsigned long long>(progress->step);
+          const auto total = static_cast<unsigned long long>(progress->total);
           if (tty) {
             std::fprintf(stderr, "\ruavsim: step %llu / %llu", k, total);
           } else if (10 * k / total > last_tenth) {
             last_tenth = 10 * k / total;
             std::fprintf(stderr, "uavsim: step %llu / %llu\n", k, total);
           }
-        } else if (line.rfind("outcome ", 0) == 0) {
-          outcomes.push_back(KeyValues(line));
+        } else if (const auto outcome = core::ParseOutcomeReport(line)) {
+          outcomes.push_back(*outcome);
           if (on_outcome) on_outcome(outcomes.back());
+        } else if (const auto failed = core::ParseJoinFailedReport(line)) {
+          std::fprintf(stderr, "uavsim: error: not every process joined: %llu of %llu agents, %llu of %llu monitors\n",
+                       static_cast<unsigned long long>(failed->agents),
+                       static_cast<unsigned long long>(failed->agents_wanted),
+                       static_cast<unsigned long long>(failed->monitors),
+                       static_cast<unsigned long long>(failed->monitors_wanted));
         } else {
           std::printf("%s\n", line.c_str());
         }
@@ -214,18 +210,18 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
     rc = 130;
   } else {
     rc = world.exit_code().value_or(1);
-    if (rc != 0) std::fprintf(stderr, "uavsim: world exit code %d\n", rc);
+    if (rc != 0) std::fprintf(stderr, "uavsim: error: world exit code %d\n", rc);
     // After the world's shutdown command the others exit by themselves.
     for (auto& c : children) {
       if (!c->WaitFor(5.0)) {
-        std::fprintf(stderr, "uavsim: %s (pid %d) still running 5 s after the world: stopping it\n",
+        std::fprintf(stderr, "uavsim: warning: %s (pid %d) still running 5 s after the world: stopping it\n",
                      c->name().c_str(), static_cast<int>(c->pid()));
         c->Stop(args.grace_s);
       }
     }
     const int monitor_rc = children.front()->exit_code().value_or(1);
     if (rc == 0 && monitor_rc != 0) {
-      std::fprintf(stderr, "uavsim: the monitor failed (exit %d)\n", monitor_rc);
+      std::fprintf(stderr, "uavsim: error: the monitor failed (exit %d)\n", monitor_rc);
       rc = 1;
     }
   }
@@ -240,19 +236,15 @@ int RunDistributed(const RunDistributedArgs& args) {
   std::vector<OutcomeFields> outcomes;
   int rc = LaunchDistributed(args, outcomes);
   if (!outcomes.empty()) {
-    auto kv = outcomes.back();
-    std::printf("outcome: %s seed %s: %s steps (%s s simulated), %s collisions, way-points %s, %s lost, end %s\n",
-                kv["scenario"].c_str(), kv["seed"].c_str(), kv["steps"].c_str(), kv["duration_s"].c_str(),
-                kv["collisions"].c_str(), kv["waypoints"].c_str(), kv["lost"].c_str(), kv["end"].c_str());
-    std::printf("state hash: %s\n", kv["state_hash"].c_str());
-    std::printf("wall time: %s s (%s steps/s)\n", kv["wall_s"].c_str(), kv["steps_per_s"].c_str());
+    const core::WorldOutcomeReport& o = outcomes.back();
+    std::printf("%s", core::FormatRunSummary(o).c_str());
     if (args.record_path.empty()) {
-      std::printf("record: %s/run-%s/summary.json\n", args.out_dir.c_str(), kv["run"].c_str());
+      std::printf("record: %s/run-%s/summary.json\n", args.out_dir.c_str(), core::Hex16(o.run_id).c_str());
     } else {
       std::printf("record: %s\n", args.record_path.c_str());
     }
   } else if (rc == 0) {
-    std::fprintf(stderr, "uavsim: the world exited without an outcome\n");
+    std::fprintf(stderr, "uavsim: error: the world exited without an outcome\n");
     rc = 1;
   }
   return rc;

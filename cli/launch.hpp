@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/world_report.hpp"
 #include "dds/node_options.hpp"
 
 namespace uavsim::cli {
@@ -41,8 +42,8 @@ struct RunDistributedArgs {
   bool step_progress = true;               // print "step k / n" on stderr
 };
 
-// The world's "outcome key=value ..." line of one run, as a map.
-using OutcomeFields = std::map<std::string, std::string>;
+// The world's outcome report of one run (core/world_report.hpp).
+using OutcomeFields = core::WorldOutcomeReport;
 
 // Starts monitor, agents and world for `args` (args.runs runs), forwards
 // signals, waits, stops every child and cleans /dev/shm. Calls `on_outcome`

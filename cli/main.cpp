@@ -4,6 +4,7 @@
 //   run [--in-process] SCENARIO --record FILE.db   also write the run record
 //   check RECORD CHECKS.yaml | report RECORD -o DIR | export RECORD --csv DIR
 // Exit codes: 0 success, 1 run failure, 2 bad input or usage.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -37,9 +38,11 @@ int RunInProcessCommand(const std::string& path, std::optional<std::uint64_t> se
   options.perturb = perturb;
   std::optional<cli::RunRecorder> recorder;  // streams every step into the record
   if (!record_path.empty()) recorder.emplace(record_path, scenario, seed, options);
+  const auto start = std::chrono::steady_clock::now();
   const core::RunResult result = core::RunInProcess(scenario, seed, options, recorder ? recorder->OnStep() : nullptr);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (recorder) recorder->Finish(result);
-  std::cout << cli::FormatOutcome(scenario, result.outcome);
+  std::cout << cli::FormatInProcessOutcome(scenario, result.outcome, wall_s);
   return 0;
 }
 
@@ -125,7 +128,7 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const record::RecordError& e) {  // e.g. --record names a file that is not a run record
-    std::cerr << "uavsim: " << e.what() << "\n";
+    std::cerr << "uavsim: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "uavsim: error: " << e.what() << "\n";

@@ -185,7 +185,7 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
     std::vector<OutcomeFields> outcomes;
     const int rc = LaunchDistributed(a, outcomes, [&](const OutcomeFields&) { progress.Tick(); });
     if (rc != 0 || outcomes.size() != opt.runs) {
-      std::cerr << "uavsim montecarlo: " << cells[c].name << ": the distributed study stopped after "
+      std::cerr << "uavsim: error: montecarlo: " << cells[c].name << ": the distributed study stopped after "
                 << outcomes.size() << " of " << opt.runs << " runs (exit " << rc << ")\n";
       return rc != 0 ? rc : 1;
     }
@@ -193,24 +193,24 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
     std::map<std::string, std::int64_t> by_source;
     for (const record::RunRow& row : reader.Runs()) by_source[row.source_run_id] = row.run_id;
     for (std::uint64_t i = 0; i < opt.runs; ++i) {
-      OutcomeFields& o = outcomes[i];
-      const auto it = by_source.find(o["run"]);
+      const OutcomeFields& o = outcomes[i];
+      const std::string run = core::Hex16(o.run_id);
+      const auto it = by_source.find(run);
       if (it == by_source.end()) {
-        std::cerr << "uavsim montecarlo: run " << o["run"] << " (seed " << o["seed"] << ") is not in " << record << "\n";
+        std::cerr << "uavsim: error: montecarlo: run " << run << " (seed " << o.seed << ") is not in " << record << "\n";
         return 1;
       }
       core::RunSummary summary = SummaryFromRecord(reader, it->second);
-      char hex[17];
-      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(summary.state_hash));
-      if (o["state_hash"] != hex || o["seed"] != std::to_string(opt.seed + i)) {
-        std::cerr << "uavsim montecarlo: run " << o["run"] << ": the record says seed " << summary.seed << " hash "
-                  << hex << ", the world seed " << o["seed"] << " hash " << o["state_hash"] << "\n";
+      if (o.state_hash != summary.state_hash || o.seed != opt.seed + i) {
+        std::cerr << "uavsim: error: montecarlo: run " << run << ": the record says seed " << summary.seed << " hash "
+                  << core::Hex16(summary.state_hash) << ", the world seed " << o.seed << " hash "
+                  << core::Hex16(o.state_hash) << "\n";
         return 1;
       }
       const auto gaps = reader.Gaps(it->second);
       if (!gaps.empty()) {
-        std::cerr << "uavsim montecarlo: warning: run " << o["run"] << " (seed " << o["seed"] << ") has "
-                  << gaps.size() << " gap(s) in " << record << "; its compute times are partial\n";
+        std::cerr << "uavsim: warning: montecarlo: run " << run << " (seed " << o.seed << ") has " << gaps.size()
+                  << " gap(s) in " << record << "; its compute times are partial\n";
       }
       results[c][i] = std::move(summary);
     }
@@ -222,23 +222,23 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
 int Run(const Options& opt) {
 #ifndef UAVSIM_WITH_DDS
   if (!opt.in_process) {
-    std::cerr << "uavsim montecarlo: only --in-process is available in this build\n";
+    std::cerr << "uavsim: error: montecarlo: only --in-process is available in this build\n";
     return 2;
   }
 #endif
   const std::vector<std::string> modes = SplitModes(opt.modes);
   if (modes.empty()) {
-    std::cerr << "uavsim montecarlo: --modes is empty\n";
+    std::cerr << "uavsim: error: montecarlo: --modes is empty\n";
     return 2;
   }
   for (const std::string& m : modes) {
     if (!core::PresetConfig(m)) {
-      std::cerr << "uavsim montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval)\n";
+      std::cerr << "uavsim: error: montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval)\n";
       return 2;
     }
   }
   if (opt.runs == 0) {
-    std::cerr << "uavsim montecarlo: --runs must be >= 1\n";
+    std::cerr << "uavsim: error: montecarlo: --runs must be >= 1\n";
     return 2;
   }
   // Load everything first: a bad file stops before any run.
@@ -295,7 +295,7 @@ int Run(const Options& opt) {
   for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   if (!error.empty()) {
-    std::cerr << "uavsim montecarlo: a run failed: " << error << "\n";
+    std::cerr << "uavsim: error: montecarlo: a run failed: " << error << "\n";
     return 1;
   }
   return PrintTable(opt, rows, results, "in-process on " + std::to_string(threads) + " threads",
@@ -320,7 +320,7 @@ int PrintTable(const Options& opt, std::vector<TableRow>& rows,
       std::ofstream f(tmp);
       f << table;
       if (!f) {
-        std::cerr << "uavsim montecarlo: cannot write " << opt.markdown << "\n";
+        std::cerr << "uavsim: error: montecarlo: cannot write " << opt.markdown << "\n";
         return 1;
       }
     }

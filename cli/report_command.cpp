@@ -85,13 +85,13 @@ std::optional<std::string> FindPython(const fs::path& script) {
 int Run(const Options& opt) {
   const std::optional<fs::path> script = FindScript();
   if (!script) {
-    std::cerr << "uavsim report: cannot find " << kScript << " next to the uavsim binary or in the source tree\n";
+    std::cerr << "uavsim: error: report: cannot find " << kScript << " next to the uavsim binary or in the source tree\n";
     return 1;
   }
   const std::optional<std::string> python = FindPython(*script);
   if (!python) {
     const char* env = std::getenv("UAVSIM_PYTHON");
-    std::cerr << "uavsim report: needs python3 with matplotlib and numpy"
+    std::cerr << "uavsim: error: report: needs python3 with matplotlib and numpy"
               << (env ? std::string(" ($UAVSIM_PYTHON = ") + env + ")" : std::string())
               << ": install them with `apt-get install python3-matplotlib python3-numpy` "
                  "(scripts/install-deps.sh does), or set UAVSIM_PYTHON to a python3 that has them\n";
@@ -104,7 +104,7 @@ int Run(const Options& opt) {
   }
   const int rc = Spawn(args, false);
   if (rc == 0 || rc == 1 || rc == 2) return rc;
-  std::cerr << "uavsim report: " << *python << " " << script->string() << " failed (exit " << rc << ")\n";
+  std::cerr << "uavsim: error: report: " << *python << " " << script->string() << " failed (exit " << rc << ")\n";
   return 1;
 }
 

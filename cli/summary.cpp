@@ -3,15 +3,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/world_report.hpp"
+
 namespace uavsim::cli {
 
-std::string HashHex(std::uint64_t hash) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
-  return buf;
-}
+std::string HashHex(std::uint64_t hash) { return core::Hex16(hash); }
 
-std::string FormatOutcome(const core::Scenario& scenario, const core::Outcome& o) {
+std::string FormatOutcomeDetails(const core::Scenario& scenario, const core::Outcome& o) {
   std::ostringstream os;
   char line[256];
   std::snprintf(line, sizeof line, "scenario %s, seed %llu, %zu agents\n", o.scenario.c_str(),
@@ -40,8 +38,14 @@ std::string FormatOutcome(const core::Scenario& scenario, const core::Outcome& o
     }
     os << " (" << core::ToString(a.final_status) << ")\n";
   }
-  os << "state hash " << HashHex(o.state_hash) << "\n";
   return os.str();
+}
+
+std::string FormatInProcessOutcome(const core::Scenario& scenario, const core::Outcome& outcome, double wall_s) {
+  std::uint32_t lost = 0;
+  for (const core::AgentOutcome& a : outcome.agents) lost += a.final_status == core::AgentStatus::kLost ? 1 : 0;
+  const core::WorldOutcomeReport report = core::OutcomeReportOf(outcome, 0, lost, wall_s, 0);
+  return FormatOutcomeDetails(scenario, outcome) + core::FormatRunSummary(report);
 }
 
 }  // namespace uavsim::cli

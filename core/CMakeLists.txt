@@ -18,6 +18,7 @@ add_library(uavsim_core
   simulator.cpp
   statistics.cpp
   separation_assembler.cpp
+  world_report.cpp
 )
 target_include_directories(uavsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE uavsim_warnings)

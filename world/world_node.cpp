@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/simulator.hpp"
+#include "core/world_report.hpp"
 #include "dds/conversions.hpp"
 #include "dds/guid.hpp"
 #include "dds/profiles.hpp"
@@ -69,8 +70,9 @@ bool WorldNode::WaitForPeers(std::vector<Peer>& agents) {
                   stop_->requested() ? "interrupted" : "join timeout after " + std::to_string(options_.join_timeout_s) + " s",
                   agents.size(), options_.agents, admission_.Count(wire::ROLE_AGENT), monitors.size(),
                   options_.monitors);
-      std::printf("join-failed agents=%zu/%u monitors=%zu/%u\n", agents.size(), options_.agents, monitors.size(),
-                  options_.monitors);
+      std::printf("%s\n", core::FormatReport(core::WorldJoinFailedReport{agents.size(), options_.agents, monitors.size(),
+                                                                          options_.monitors})
+                                .c_str());
       std::fflush(stdout);
       return false;
     }
@@ -179,8 +181,7 @@ void WorldNode::Progress(std::uint64_t k, bool force) {
   const auto now = Clock::now();
   if (!force && now - last_progress_ < std::chrono::milliseconds(100)) return;
   last_progress_ = now;
-  std::printf("progress %llu %llu\n", static_cast<unsigned long long>(k),
-              static_cast<unsigned long long>(scenario_.StepCount()));
+  std::printf("%s\n", core::FormatReport(core::WorldProgressReport{k, scenario_.StepCount()}).c_str());
   std::fflush(stdout);
 }
 

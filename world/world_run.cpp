@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/simulator.hpp"
+#include "core/world_report.hpp"
 #include "dds/conversions.hpp"
 #include "world/world_node.hpp"
 
@@ -133,12 +134,9 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
              outcome.waypoints_reached, outcome.waypoints_total, lost, outcome.state_hash, wall_s, steps_per_s);
   log().info("run {:016x}: rejected state samples: {} (from {} sources)", run_id, run_rejects_.Summary(),
              run_rejects_.sources());
-  std::printf("outcome run=%016" PRIx64 " scenario=%s seed=%" PRIu64 " steps=%" PRIu64
-              " duration_s=%.3f collisions=%u waypoints=%u/%u lost=%u end=%s state_hash=%016" PRIx64
-              " wall_s=%.3f steps_per_s=%.1f rejected=%llu\n",
-              run_id, outcome.scenario.c_str(), seed, outcome.steps, outcome.duration_s, outcome.collisions,
-              outcome.waypoints_reached, outcome.waypoints_total, lost, core::ToString(outcome.end_reason),
-              outcome.state_hash, wall_s, steps_per_s, static_cast<unsigned long long>(run_rejects_.total()));
+  core::WorldOutcomeReport report = core::OutcomeReportOf(outcome, run_id, lost, wall_s, run_rejects_.total());
+  report.seed = seed;
+  std::printf("%s\n", core::FormatReport(report).c_str());
   std::fflush(stdout);
   return interrupted ? kExitInterrupted : kExitOk;
 }

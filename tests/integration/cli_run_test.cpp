@@ -60,6 +60,22 @@ TEST(CliRun, DistributedRunPrintsTheInProcessHash) {
   EXPECT_TRUE(PortFilesOf(208).empty());
 }
 
+// The in-process run prints the same summary lines, the same state hash.
+TEST(CliRun, InProcessRunPrintsTheSameSummaryLines) {
+  const core::Scenario s = loader::LoadScenarioFile(Scenario("s2_head_on"));
+  Launcher run("cli_run_in_process", {"--in-process", Scenario("s2_head_on")});
+  ASSERT_TRUE(run.proc->WaitFor(60.0));
+  EXPECT_EQ(run.proc->exit_code(), 0) << run.err();
+  core::RunOptions options;
+  options.keep_states = false;
+  const auto reference = core::RunInProcess(s, s.default_seed, options);
+  EXPECT_EQ(run.out().rfind("scenario s2_head_on, seed 1, 2 agents\n", 0), 0u) << run.out();
+  EXPECT_NE(run.out().find("\noutcome: s2_head_on seed 1: 140 steps"), std::string::npos) << run.out();
+  EXPECT_NE(run.out().find("\nstate hash: " + Hex(reference.outcome.state_hash) + "\n"), std::string::npos)
+      << run.out();
+  EXPECT_NE(run.out().find("\nwall time: "), std::string::npos) << run.out();
+}
+
 TEST(CliRun, SigtermStopsEveryChildAndCleansShm) {
   Launcher run("cli_run_sigterm", {Scenario("s3_concentric"), "--domain", "209", "--realtime", "--speed", "2"});
   ASSERT_TRUE(WaitForText(run.dir + "/stderr", "step", 20.0)) << run.err();

@@ -33,18 +33,20 @@ bool WaitForText(const std::string& path, const std::string& needle, double time
   }
 }
 
-std::map<std::string, std::string> OutcomeOf(const std::string& text) {
-  std::map<std::string, std::string> kv;
+std::optional<core::WorldOutcomeReport> WorldOutcomeOf(const std::string& text) {
+  std::optional<core::WorldOutcomeReport> last;
   std::istringstream lines(text);
   std::string line;
   while (std::getline(lines, line)) {
-    if (line.rfind("outcome ", 0) != 0) continue;
-    std::istringstream words(line);
-    std::string w;
-    while (words >> w) {
-      const auto eq = w.find('=');
-      if (eq != std::string::npos) kv[w.substr(0, eq)] = w.substr(eq + 1);
-    }
+    if (auto report = core::ParseOutcomeReport(line)) last = std::move(report);
+  }
+  return last;
+}
+
+std::map<std::string, std::string> OutcomeOf(const std::string& text) {
+  std::map<std::string, std::string> kv;
+  if (const auto report = WorldOutcomeOf(text)) {
+    for (auto& [key, value] : core::ReportFields(*report)) kv[key] = value;
   }
   return kv;
 }

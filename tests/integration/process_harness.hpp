@@ -15,6 +15,7 @@
 #include "cli/child_process.hpp"
 #include "cli/shm_cleanup.hpp"
 #include "core/simulator.hpp"
+#include "core/world_report.hpp"
 
 namespace uavsim::itest {
 
@@ -30,7 +31,11 @@ long SeparationCsvLines(const core::Scenario& scenario, const core::RunResult& r
 std::string ReadFile(const std::string& path);
 // Polls `path` until it contains `needle` or `timeout_s` passes.
 bool WaitForText(const std::string& path, const std::string& needle, double timeout_s);
-// key=value pairs of the world's "outcome ..." line in `text`, empty if none.
+// The world's last outcome report in `text` (its stdout), parsed by
+// core/world_report.hpp; nullopt if none.
+std::optional<core::WorldOutcomeReport> WorldOutcomeOf(const std::string& text);
+// The same as key -> value text ("run" -> 16 hex digits, "lost" -> "0", ...),
+// empty if none.
 std::map<std::string, std::string> OutcomeOf(const std::string& text);
 // PIDs of live processes whose command line has "--domain <domain>".
 std::vector<int> ProcessesOnDomain(int domain);

@@ -208,7 +208,7 @@ all_addrs="$net.0.2,$net.1.2,$net.2.2,$net.3.2"
 # --- the reference ------------------------------------------------------
 mkdir -p "$out"
 reference=$("$uavsim" run --in-process "$scenario" --seed 1)
-expected=$(echo "$reference" | sed -n 's/^state hash \([0-9a-f]*\)$/\1/p')
+expected=$(echo "$reference" | sed -n 's/^state hash: \([0-9a-f]*\)$/\1/p')
 agents=$(echo "$reference" | sed -n 's/^scenario .*, \([0-9]*\) agents$/\1/p')
 if [ -z "$expected" ] || [ -z "$agents" ]; then
   log "FAILED: no state hash or agent count from the in-process run of $scenario"
