@@ -34,7 +34,7 @@ int ExportCsv(const record::RecordReader& reader, const Options& opt) {
       if (!out) throw record::RecordError(path.string() + ": cannot write");
     }
   } catch (const std::exception& e) {  // filesystem_error, RecordError
-    std::cerr << "uavsim export: " << e.what() << "\n";
+    std::cerr << "uavsim: error: export: " << e.what() << "\n";
     return 1;
   }
   std::cout << "exported " << record::RecordReader::Tables().size() << " tables of " << opt.record << " to "
@@ -49,16 +49,16 @@ std::optional<record::RunRow> ChooseRun(const record::RecordReader& reader, cons
     for (const record::RunRow& r : runs) {
       if (r.run_id == *opt.run_id) return r;
     }
-    std::cerr << "uavsim export: " << opt.record << ": --run " << *opt.run_id << ": no such run (the record holds ";
+    std::cerr << "uavsim: error: export: " << opt.record << ": --run " << *opt.run_id << ": no such run (the record holds ";
     if (runs.empty()) std::cerr << "no runs)\n";
     else std::cerr << "runs " << runs.front().run_id << ".." << runs.back().run_id << ")\n";
     return std::nullopt;
   }
   if (runs.size() == 1) return runs.front();
   if (runs.empty()) {
-    std::cerr << "uavsim export: " << opt.record << ": the record holds no run\n";
+    std::cerr << "uavsim: error: export: " << opt.record << ": the record holds no run\n";
   } else {
-    std::cerr << "uavsim export: " << opt.record << " holds " << runs.size() << " runs (ids " << runs.front().run_id
+    std::cerr << "uavsim: error: export: " << opt.record << " holds " << runs.size() << " runs (ids " << runs.front().run_id
               << ".." << runs.back().run_id << "): choose one with --run ID\n";
   }
   return std::nullopt;
@@ -77,11 +77,11 @@ int ExportMcap(const record::RecordReader& reader, const Options& opt) {
     reader.ReadDecisions(run->run_id, steps);
     events = reader.Events(run->run_id);
   } catch (const std::exception& e) {  // ConfigError, RecordError, invalid_argument
-    std::cerr << "uavsim export: " << where << ": " << e.what() << "\n";
+    std::cerr << "uavsim: error: export: " << where << ": " << e.what() << "\n";
     return 2;
   }
   if (steps.empty()) {
-    std::cerr << "uavsim export: " << where << ": no recorded steps\n";
+    std::cerr << "uavsim: error: export: " << where << ": no recorded steps\n";
     return 2;
   }
   const std::string tmp = opt.mcap_path + ".partial";
@@ -120,19 +120,19 @@ int ExportMcap(const record::RecordReader& reader, const Options& opt) {
     if (!out) throw std::runtime_error(tmp + ": cannot write");
   } catch (const std::invalid_argument& e) {
     std::filesystem::remove(tmp);
-    std::cerr << "uavsim export: " << where << ": " << e.what() << "\n";
+    std::cerr << "uavsim: error: export: " << where << ": " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    std::cerr << "uavsim export: " << e.what() << "\n";
+    std::cerr << "uavsim: error: export: " << e.what() << "\n";
     return 1;
   }
   std::error_code ec;
   std::filesystem::rename(tmp, opt.mcap_path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    std::cerr << "uavsim export: " << opt.mcap_path << ": cannot write (" << ec.message() << ")\n";
+    std::cerr << "uavsim: error: export: " << opt.mcap_path << ": cannot write (" << ec.message() << ")\n";
     return 1;
   }
   std::printf("exported run %lld of %s (%s, %zu steps) to %s: %llu messages on %zu channels\n",
@@ -146,11 +146,11 @@ int Run(const Options& opt) {
   try {
     reader = std::make_unique<record::RecordReader>(opt.record);
   } catch (const record::RecordError& e) {
-    std::cerr << "uavsim export: " << e.what() << "\n";
+    std::cerr << "uavsim: error: export: " << e.what() << "\n";
     return 2;
   }
   if (opt.run_id && opt.mcap_path.empty()) {
-    std::cerr << "uavsim export: --run selects the run of --mcap; --csv exports every run\n";
+    std::cerr << "uavsim: error: export: --run selects the run of --mcap; --csv exports every run\n";
     return 2;
   }
   int rc = 0;
