@@ -81,3 +81,14 @@ if(UAVSIM_BUILD_DDS)
 endif()
 add_subdirectory(multihost)
 add_subdirectory(docker)
+
+# Swarm scale (issue 11): real processes at 64 agents and a kill under load
+# (domains 104, 105; tests/swarm/swarm_test.sh).
+if(UAVSIM_BUILD_DDS AND TARGET uavsim)
+  add_test(NAME swarm_dds_hash_64 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash
+    $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 104 ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_64 64)
+  set_tests_properties(swarm_dds_hash_64 PROPERTIES TIMEOUT 900 LABELS "integration;swarm")
+  add_test(NAME swarm_dds_kill_under_load COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh kill
+    $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 105 ${CMAKE_CURRENT_BINARY_DIR}/swarm_kill 32 4)
+  set_tests_properties(swarm_dds_kill_under_load PROPERTIES TIMEOUT 900 LABELS "integration;swarm")
+endif()
