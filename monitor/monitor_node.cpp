@@ -67,7 +67,11 @@ int MonitorNode::Run() {
     HandleOutcomes();
     ServiceRuns();
     if (shutdown_) break;
-    if (auto rc = node_.CheckWorld(world_, *tick_reader_, current_run_.value_or(0))) return *rc;
+    // Ticks waiting in the reader mean the world is not silent: the monitor
+    // is behind (recording a large swarm takes longer than flying it).
+    if (tick_reader_->unread() == 0) {
+      if (auto rc = node_.CheckWorld(world_, *tick_reader_, current_run_.value_or(0))) return *rc;
+    }
     // States come one per agent per step: wake once per step's worth of them.
     std::uint64_t batch = 1;
     if (current_run_ && runs_.count(*current_run_) > 0) {
