@@ -44,6 +44,8 @@ class LossDeadline {
   // The slowest latency in the window (0 before any observation).
   double slowest_recent_s() const { return slowest_s_; }
   const LossDeadlineConfig& config() const { return config_; }
+  // Latencies in the window (0 before the first completed step).
+  std::size_t observed() const { return window_.size(); }
 
  private:
   LossDeadlineConfig config_;

@@ -96,12 +96,6 @@ bool WorldJoinFailedReport::operator==(const WorldJoinFailedReport& o) const {
          monitors_wanted == o.monitors_wanted;
 }
 
-std::string Hex16(std::uint64_t value) {
-  std::string out(16, '0');
-  for (int i = 15; i >= 0; --i, value >>= 4) out[static_cast<std::size_t>(i)] = kHex[value & 0xf];
-  return out;
-}
-
 WorldOutcomeReport OutcomeReportOf(const Outcome& o, std::uint64_t run_id, std::uint32_t lost, double wall_s,
                                    std::uint64_t rejected) {
   WorldOutcomeReport r;

@@ -26,6 +26,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/hex.hpp"
+
 #include "core/run_tracker.hpp"
 
 namespace uavsim::core {
@@ -93,7 +95,6 @@ std::optional<std::string> UnquoteReportValue(const std::string& text);
 //   wall time: 0.156 s (899.6 steps/s)
 std::string FormatRunSummary(const WorldOutcomeReport& r);
 
-// 16 lower-case hex digits.
-std::string Hex16(std::uint64_t value);
+// Hex16 (16 lower-case hex digits): core/hex.hpp.
 
 }  // namespace uavsim::core

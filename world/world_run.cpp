@@ -100,7 +100,11 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
     PublishTick(run_id, k, lockstep.time_s(), active, wire::TICK_STEP,
                 options_.hub_delivery ? core::SensedSnapshot(lockstep.states()) : std::vector<core::SensedAgent>{});
     const auto ticked_at = Clock::now();
-    const double deadline_s = deadline.deadline_s();
+    // Before the first completed step nothing is known about this machine's
+    // pace (a loaded machine's first step can take seconds): the start
+    // timeout applies, as for state 0.
+    const double deadline_s =
+        deadline.observed() == 0 ? std::max(deadline.deadline_s(), options_.start_timeout_s) : deadline.deadline_s();
     longest_deadline_s = std::max(longest_deadline_s, deadline_s);
     if (!Collect(run_id, k + 1, active, ticked_at + Seconds(deadline_s), got, missing, compute_s)) {
       interrupted = true;

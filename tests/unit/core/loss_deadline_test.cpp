@@ -24,7 +24,9 @@ LossDeadlineConfig Config(double floor_s, double factor, double ceiling_s, std::
 TEST(LossDeadline, IsTheFloorBeforeAnyStepAndWhileStepsAreFast) {
   LossDeadline d(Config(1.5, 10.0, 60.0, 64));
   EXPECT_EQ(d.deadline_s(), 1.5);
+  EXPECT_EQ(d.observed(), 0u);
   for (int i = 0; i < 1000; ++i) d.Observe(0.002);  // 500 steps/s
+  EXPECT_EQ(d.observed(), 64u);
   EXPECT_EQ(d.deadline_s(), 1.5);
   EXPECT_EQ(d.slowest_recent_s(), 0.002);
 }
