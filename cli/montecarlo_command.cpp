@@ -17,6 +17,7 @@
 
 #include "cli/montecarlo_table.hpp"
 #include "cli/run_recorder.hpp"
+#include "core/hex.hpp"
 #include "core/simulator.hpp"
 #include "core/statistics.hpp"
 #include "loader/scenario_loader.hpp"

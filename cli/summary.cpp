@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/hex.hpp"
 #include "core/world_report.hpp"
 
 namespace uavsim::cli {

@@ -21,6 +21,6 @@ std::string FormatOutcomeDetails(const core::Scenario& scenario, const core::Out
 std::string FormatInProcessOutcome(const core::Scenario& scenario, const core::Outcome& outcome, double wall_s);
 
 // The state hash as 16 lower-case hex digits.
-std::string HashHex(std::uint64_t hash);
+std::string HashHex(std::uint64_t hash);  // core::Hex16
 
 }  // namespace uavsim::cli

@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/hex.hpp"
 #include "core/run_tracker.hpp"
 
 namespace uavsim::core {
@@ -92,8 +93,5 @@ std::optional<std::string> UnquoteReportValue(const std::string& text);
 //   state hash: c1dd80d1589bfae7
 //   wall time: 0.156 s (899.6 steps/s)
 std::string FormatRunSummary(const WorldOutcomeReport& r);
-
-// 16 lower-case hex digits.
-std::string Hex16(std::uint64_t value);
 
 }  // namespace uavsim::core

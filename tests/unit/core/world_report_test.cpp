@@ -163,8 +163,6 @@ TEST(WorldReport, OutcomeReportOfCopiesTheOutcome) {
   EXPECT_EQ(r.steps_per_s, 200.0);  // 100 steps / 0.5 s
   EXPECT_EQ(r.rejected, 11u);
   EXPECT_EQ(OutcomeReportOf(o, 0, 0, 0.0, 0).steps_per_s, 0.0);
-  EXPECT_EQ(Hex16(0), "0000000000000000");
-  EXPECT_EQ(Hex16(std::numeric_limits<std::uint64_t>::max()), "ffffffffffffffff");
 }
 
 }  // namespace
