@@ -74,7 +74,7 @@ void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
   dds::AddSharedNodeOptions(run_cmd, args.node);
   run_cmd.add_option("--seed", args.seed, "Run seed (default: the scenario's seed)")
       ->check(CLI::NonNegativeNumber);  // CLI11 would wrap -3 to 2^64 - 3
-  run_cmd.add_option("--domain", args.domain_id, "DDS domain id of the run's processes (default: from the pid, 1..200)")
+  run_cmd.add_option("--domain", args.domain_id, "DDS domain id of the run's processes (default: from the pid, 1..99; the tests use 100..232)")
       ->check(CLI::Range(0, 232));
   run_cmd.add_option("--agents", args.agents, "Agent processes (default: the scenario's agent count)")
       ->check(CLI::PositiveNumber);
@@ -116,7 +116,7 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
                               std::to_string(count) + " agents");
   }
   const std::uint64_t seed = args.seed.value_or(scenario.default_seed);
-  const int domain = args.domain_id.value_or(1 + static_cast<int>(::getpid() % 200));
+  const int domain = args.domain_id.value_or(1 + static_cast<int>(::getpid() % kAutoDomainLast));
   const std::string bin = FindNodeBinaries();
   const std::string level = LogLevel(args.verbosity);
   const std::string d = std::to_string(domain);

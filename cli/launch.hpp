@@ -21,10 +21,15 @@
 
 namespace uavsim::cli {
 
+// Without --domain, `uavsim run` picks 1 + pid % kAutoDomainLast, i.e. a
+// domain in 1..kAutoDomainLast; the tests' domains (tests/domains.cmake,
+// which reads this line at configure time) lie above it.
+constexpr int kAutoDomainLast = 99;
+
 struct RunDistributedArgs {
   std::string scenario_path;               // set by the caller (the run positional)
   std::optional<std::uint64_t> seed;       // --seed, default: the scenario's default_seed
-  std::optional<int> domain_id;            // --domain, default: 1 + pid % 200
+  std::optional<int> domain_id;            // --domain, default: 1 + pid % kAutoDomainLast
   std::optional<std::uint32_t> agents;     // --agents, default: the scenario's count
   bool realtime = false;                   // --realtime: ticks paced at dt / speed
   double speed = 1.0;                      // --speed: real-time factor

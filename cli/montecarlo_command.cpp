@@ -362,7 +362,7 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
   cmd->add_flag("--no-perturb", opt->no_perturb, "Do not perturb the initial states (noise only)");
   cmd->add_option("--record", opt->record, "Write every run into this SQLite run record (created or appended to)");
 #ifdef UAVSIM_WITH_DDS
-  cmd->add_option("--domain", opt->dds.domain_id, "Distributed: DDS domain id (default: from the pid, 1..200)")
+  cmd->add_option("--domain", opt->dds.domain_id, "Distributed: DDS domain id (default: from the pid, 1..99; the tests use 100..232)")
       ->check(CLI::Range(0, 232));
   dds::AddSharedNodeOptions(*cmd, opt->dds.node);
   cmd->add_flag("-v", opt->dds.verbosity, "Distributed: more output from the processes (repeatable)");

@@ -1,5 +1,7 @@
 # Unit tests mirror the source tree; integration tests start real processes.
 include(GoogleTest)
+# The DDS domain ids of every test that starts participants.
+include(${CMAKE_CURRENT_SOURCE_DIR}/domains.cmake)
 
 function(uavsim_unit_test name)
   add_executable(${name} ${ARGN})

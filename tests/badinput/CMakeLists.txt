@@ -14,4 +14,5 @@ if(UAVSIM_BUILD_DDS)
     UAVSIM_AGENT="$<TARGET_FILE:uavsim-agent>"
     UAVSIM_MONITOR="$<TARGET_FILE:uavsim-monitor>")
 endif()
+uavsim_domain_definitions(badinput_test BADINPUT)
 gtest_discover_tests(badinput_test TEST_PREFIX "badinput." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

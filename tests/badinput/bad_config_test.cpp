@@ -39,7 +39,7 @@ const std::string kAgent = UAVSIM_AGENT;
 const std::string kMonitor = UAVSIM_MONITOR;
 #endif
 // A DDS domain of this test's range, in case a node got as far as DDS.
-const std::string kDomain = "110";
+const std::string kDomain = std::to_string(UAVSIM_DOMAIN_BADINPUT);
 
 struct Result {
   int rc = -1;

@@ -1,5 +1,5 @@
 # Integration tests: real uavsim-world / -agent / -monitor processes over
-# Fast DDS, each test on a DDS domain id of its own (180..183, 201..232), every wait
+# Fast DDS, each test on a DDS domain id of its own (tests/domains.cmake), every wait
 # bounded, processes stopped by PID even when a test fails.
 add_executable(integration_tests
   process_harness.cpp
@@ -15,9 +15,11 @@ target_compile_definitions(integration_tests PRIVATE
   UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   UAVSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(integration_tests uavsim-world uavsim-agent uavsim-monitor)
+uavsim_domain_definitions(integration_tests DETERMINISM_S1 DETERMINISM_S2 DETERMINISM_S3 DETERMINISM_MONTECARLO
+  FAULT_AGENT_KILLED FAULT_WORLD_KILLED FAULT_BAD_SCENARIO FAULT_JOIN_TIMEOUT ROGUE_S2 ROGUE_S3
+  LOSS_S1_1 LOSS_S1_5 LOSS_S2_1 LOSS_S2_5 LOSS_S3_1 LOSS_S3_5 CLI_RUN_HASH CLI_RUN_SIGTERM CLI_RUN_AGENT_KILLED)
 
-# The rogue participant of rogue_test.cpp (domains 130..139 are the
-# rogue-input and message-loss tests').
+# The rogue participant of rogue_test.cpp.
 add_executable(rogue_publisher rogue_publisher.cpp)
 target_link_libraries(rogue_publisher PRIVATE uavsim_dds uavsim_warnings)
 target_compile_definitions(integration_tests PRIVATE UAVSIM_ROGUE="$<TARGET_FILE:rogue_publisher>")
@@ -32,9 +34,9 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1
 
 # The monitor's SQLite run record (`uavsim run SCENARIO --record DB`) of the
 # paper's scenarios, seed 1, checked against config/checks/ like the
-# in-process record (tests/integration_record/): domains 180..182.
+# in-process record (tests/integration_record/): domains DDS_RECORD.
 if(TARGET uavsim)
-  set(dds_record_domain 180)
+  set(dds_record_domain ${UAVSIM_DOMAIN_DDS_RECORD})
   foreach(s s1_intersection s2_head_on s3_concentric)
     add_test(NAME dds_record_check_${s} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_record_test.sh
       $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/${s}.yaml
@@ -46,16 +48,17 @@ if(TARGET uavsim)
 endif()
 
 # A monitor killed with SIGKILL mid-run leaves a valid record with every
-# committed step (domain 183).
+# committed step (domain DDS_MONITOR_KILLED).
 if(TARGET uavsim)
-  # Distributed Monte Carlo equals the in-process study (domain 150).
+  # Distributed Monte Carlo equals the in-process study.
   add_test(NAME montecarlo_distributed_matches_in_process COMMAND sh
     ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_distributed_test.sh $<TARGET_FILE:uavsim>
-    ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml 150 ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_distributed)
+    ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml ${UAVSIM_DOMAIN_MONTECARLO_DISTRIBUTED}
+    ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_distributed)
   set_tests_properties(montecarlo_distributed_matches_in_process PROPERTIES TIMEOUT 300 LABELS integration)
   # A monitor SIGKILLed and restarted mid-run continues the record exactly
-  # (domains 151, 152).
-  set(restart_domain 151)
+  # (domains MONITOR_RESTART: db, file).
+  set(restart_domain ${UAVSIM_DOMAIN_MONITOR_RESTART})
   foreach(mode db file)
     add_test(NAME dds_monitor_restart_${mode} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_monitor_restart_test.sh
       ${mode} ${PROJECT_BINARY_DIR}/bin $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml
@@ -65,7 +68,7 @@ if(TARGET uavsim)
     math(EXPR restart_domain "${restart_domain} + 1")
   endforeach()
   add_test(NAME dds_record_monitor_killed COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_monitor_kill_test.sh
-    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml 183
+    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml ${UAVSIM_DOMAIN_DDS_MONITOR_KILLED}
     ${CMAKE_CURRENT_BINARY_DIR}/dds_monitor_killed.db ${CMAKE_CURRENT_BINARY_DIR}/out/dds_monitor_killed 3)
   set_tests_properties(dds_record_monitor_killed PROPERTIES TIMEOUT 150 LABELS integration)
 endif()

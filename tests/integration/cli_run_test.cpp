@@ -5,6 +5,9 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -18,17 +21,45 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// /dev/shm files of a domain's ports (fastrtps_port<P>*, sem.fastrtps_port<P>*).
-std::vector<std::string> PortFilesOf(int domain) {
+// The Fast DDS files in /dev/shm now. /dev/shm is shared with every other
+// test and process of the machine, and pids are reused (pid_max is often
+// 32768): a file is this run's only if it is new since the snapshot taken
+// before the launch -- the rule of the launcher's ShmCleaner, which the
+// checks below must follow too.
+std::set<std::string> ShmSnapshot() {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator("/dev/shm")) out.insert(e.path().filename().string());
+  return out;
+}
+
+// New /dev/shm files of a domain's ports (fastrtps_port<P>*, sem.fastrtps_port<P>*).
+std::vector<std::string> NewPortFilesOf(int domain, const std::set<std::string>& before) {
   std::vector<std::string> out;
   const long lo = 7400 + 250L * domain, hi = lo + 249;
-  for (const auto& e : fs::directory_iterator("/dev/shm")) {
-    const std::string n = e.path().filename().string();
+  for (const std::string& n : ShmSnapshot()) {
     const auto at = n.find("fastrtps_port");
-    if (at == std::string::npos) continue;
+    if (at == std::string::npos || before.count(n) != 0) continue;
     const long port = std::strtol(n.c_str() + at + 13, nullptr, 10);
     if (port >= lo && port <= hi) out.push_back(n);
   }
+  return out;
+}
+
+// New data-sharing segments (fast_datasharing_<guid prefix>_...) made by
+// process `pid`: bytes 4-5 of the prefix are the low 16 bits of its pid.
+std::vector<std::string> NewDataSharingFilesOf(int pid, const std::set<std::string>& before) {
+  char prefix[32];
+  std::snprintf(prefix, sizeof prefix, ".%02x.%02x.", pid & 0xff, (pid >> 8) & 0xff);
+  std::vector<std::string> out;
+  for (const std::string& n : ShmSnapshot()) {
+    if (before.count(n) == 0 && n.rfind("fast_datasharing_", 0) == 0 && n.find(prefix) == 16 + 12) out.push_back(n);
+  }
+  return out;
+}
+
+std::string Joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& s : v) out += " " + s;
   return out;
 }
 
@@ -48,16 +79,18 @@ struct Launcher {
 };
 
 TEST(CliRun, DistributedRunPrintsTheInProcessHash) {
+  constexpr int kDomain = UAVSIM_DOMAIN_CLI_RUN_HASH;
   const core::Scenario s = loader::LoadScenarioFile(Scenario("s2_head_on"));
   core::RunOptions options;
   options.keep_states = false;
   const auto reference = core::RunInProcess(s, s.default_seed, options);
-  Launcher run("cli_run_hash", {Scenario("s2_head_on"), "--domain", "208"});
+  const std::set<std::string> before = ShmSnapshot();
+  Launcher run("cli_run_hash", {Scenario("s2_head_on"), "--domain", std::to_string(kDomain)});
   ASSERT_TRUE(run.proc->WaitFor(60.0));
   EXPECT_EQ(run.proc->exit_code(), 0) << run.err();
   EXPECT_NE(run.out().find("state hash: " + Hex(reference.outcome.state_hash)), std::string::npos) << run.out();
-  EXPECT_TRUE(ProcessesOnDomain(208).empty());
-  EXPECT_TRUE(PortFilesOf(208).empty());
+  EXPECT_TRUE(ProcessesOnDomain(kDomain).empty());
+  EXPECT_TRUE(NewPortFilesOf(kDomain, before).empty()) << Joined(NewPortFilesOf(kDomain, before));
 }
 
 // The in-process run prints the same summary lines, the same state hash.
@@ -77,21 +110,34 @@ TEST(CliRun, InProcessRunPrintsTheSameSummaryLines) {
 }
 
 TEST(CliRun, SigtermStopsEveryChildAndCleansShm) {
-  Launcher run("cli_run_sigterm", {Scenario("s3_concentric"), "--domain", "209", "--realtime", "--speed", "2"});
-  ASSERT_TRUE(WaitForText(run.dir + "/stderr", "step", 20.0)) << run.err();
-  EXPECT_EQ(ProcessesOnDomain(209).size(), 6u);  // uavsim, world, monitor, 3 agents
+  constexpr int kDomain = UAVSIM_DOMAIN_CLI_RUN_SIGTERM;
+  const std::set<std::string> before = ShmSnapshot();
+  Launcher run("cli_run_sigterm",
+               {Scenario("s3_concentric"), "--domain", std::to_string(kDomain), "--realtime", "--speed", "2"});
+  ASSERT_TRUE(WaitForText(run.dir + "/stderr", "uavsim: step", 20.0)) << run.err();
+  EXPECT_EQ(ProcessesOnDomain(kDomain).size(), 6u);  // uavsim, world, monitor, 3 agents
   run.proc->Signal(SIGTERM);
   ASSERT_TRUE(run.proc->WaitFor(15.0)) << "launcher still running 15 s after SIGTERM";
   EXPECT_EQ(run.proc->exit_code(), 130) << run.err();
-  EXPECT_TRUE(ProcessesOnDomain(209).empty()) << "orphans left";
-  EXPECT_TRUE(PortFilesOf(209).empty());
+  EXPECT_TRUE(ProcessesOnDomain(kDomain).empty()) << "orphans left";
+  EXPECT_TRUE(NewPortFilesOf(kDomain, before).empty()) << Joined(NewPortFilesOf(kDomain, before));
 }
 
+// Flaky before (failed once in a full `ctest -j2`): the check below counted
+// every fast_datasharing_ file whose guid prefix holds the victim's pid,
+// including files left in the shared /dev/shm by an earlier SIGKILLed
+// process of another test (e.g. the monitors the restart test kills) that
+// happened to have the same pid -- pids wrap at pid_max (32768 here) within
+// a full run. The launcher rightly keeps such files (they are not new, so
+// not provably its children's); the test now judges by the same rule.
 TEST(CliRun, KilledAgentLeavesNoShmFiles) {
-  Launcher run("cli_run_agent_killed", {Scenario("s3_concentric"), "--domain", "210", "--realtime", "--speed", "10"});
-  ASSERT_TRUE(WaitForText(run.dir + "/stderr", "step", 20.0)) << run.err();
+  constexpr int kDomain = UAVSIM_DOMAIN_CLI_RUN_AGENT_KILLED;
+  const std::set<std::string> before = ShmSnapshot();
+  Launcher run("cli_run_agent_killed",
+               {Scenario("s3_concentric"), "--domain", std::to_string(kDomain), "--realtime", "--speed", "10"});
+  ASSERT_TRUE(WaitForText(run.dir + "/stderr", "uavsim: step", 20.0)) << run.err();
   int victim = -1;
-  for (int pid : ProcessesOnDomain(210)) {
+  for (int pid : ProcessesOnDomain(kDomain)) {
     if (ReadFile("/proc/" + std::to_string(pid) + "/cmdline").find("uavsim-agent") != std::string::npos) victim = pid;
   }
   ASSERT_GT(victim, 0);
@@ -99,14 +145,9 @@ TEST(CliRun, KilledAgentLeavesNoShmFiles) {
   ASSERT_TRUE(run.proc->WaitFor(30.0));
   EXPECT_EQ(run.proc->exit_code(), 0) << run.err();
   EXPECT_NE(run.out().find(", 1 lost,"), std::string::npos) << run.out();
-  EXPECT_TRUE(ProcessesOnDomain(210).empty());
-  EXPECT_TRUE(PortFilesOf(210).empty());
-  char prefix[32];
-  std::snprintf(prefix, sizeof prefix, ".%02x.%02x.", victim & 0xff, (victim >> 8) & 0xff);
-  for (const auto& e : fs::directory_iterator("/dev/shm")) {
-    const std::string n = e.path().filename().string();
-    EXPECT_FALSE(n.rfind("fast_datasharing_", 0) == 0 && n.find(prefix) == 16 + 12) << n;
-  }
+  EXPECT_TRUE(ProcessesOnDomain(kDomain).empty());
+  EXPECT_TRUE(NewPortFilesOf(kDomain, before).empty()) << Joined(NewPortFilesOf(kDomain, before));
+  EXPECT_TRUE(NewDataSharingFilesOf(victim, before).empty()) << Joined(NewDataSharingFilesOf(victim, before));
 }
 
 }  // namespace

@@ -42,10 +42,10 @@ void ExpectSameHash(const std::string& name, int domain) {
   EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
 }
 
-// Domain ids 201..232 are the integration tests' (uavsim run picks 1..200).
-TEST(DistributedDeterminism, S1IntersectionMatchesInProcess) { ExpectSameHash("s1_intersection", 201); }
-TEST(DistributedDeterminism, S2HeadOnMatchesInProcess) { ExpectSameHash("s2_head_on", 202); }
-TEST(DistributedDeterminism, S3ConcentricMatchesInProcess) { ExpectSameHash("s3_concentric", 203); }
+// Domain ids come from tests/domains.cmake (uavsim run picks 1..99).
+TEST(DistributedDeterminism, S1IntersectionMatchesInProcess) { ExpectSameHash("s1_intersection", UAVSIM_DOMAIN_DETERMINISM_S1); }
+TEST(DistributedDeterminism, S2HeadOnMatchesInProcess) { ExpectSameHash("s2_head_on", UAVSIM_DOMAIN_DETERMINISM_S2); }
+TEST(DistributedDeterminism, S3ConcentricMatchesInProcess) { ExpectSameHash("s3_concentric", UAVSIM_DOMAIN_DETERMINISM_S3); }
 
 }  // namespace
 }  // namespace uavsim::itest
@@ -57,7 +57,7 @@ namespace {
 // row (seed, seed+1, ...), each matching the in-process run of its seed.
 TEST(DistributedDeterminism, LongLivedAgentsServePerturbedRunsInARow) {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario("s3_concentric"));
-  Nodes nodes("determinism_montecarlo", 211);
+  Nodes nodes("determinism_montecarlo", UAVSIM_DOMAIN_DETERMINISM_MONTECARLO);
   nodes.StartMonitor();
   for (std::size_t i = 0; i < scenario.agents.size(); ++i) nodes.StartAgent();
   cli::ChildProcess& world =

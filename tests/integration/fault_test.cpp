@@ -25,7 +25,7 @@ std::vector<std::string> SlowRun() {
 }
 
 TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
-  Nodes nodes("fault_agent_killed", 204);
+  Nodes nodes("fault_agent_killed", UAVSIM_DOMAIN_FAULT_AGENT_KILLED);
   cli::ChildProcess& monitor = nodes.StartMonitor();
   for (int i = 0; i < 3; ++i) nodes.StartAgent();
   cli::ChildProcess& world = nodes.StartWorld(Scenario("s3_concentric"), SlowRun());
@@ -57,7 +57,7 @@ TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
 }
 
 TEST(Faults, AgentsAndMonitorExitWhenTheWorldIsKilled) {
-  Nodes nodes("fault_world_killed", 205);
+  Nodes nodes("fault_world_killed", UAVSIM_DOMAIN_FAULT_WORLD_KILLED);
   nodes.StartMonitor();
   for (int i = 0; i < 3; ++i) nodes.StartAgent();
   cli::ChildProcess& world = nodes.StartWorld(Scenario("s3_concentric"), SlowRun());
@@ -76,7 +76,7 @@ TEST(Faults, AgentsAndMonitorExitWhenTheWorldIsKilled) {
 }
 
 TEST(Faults, BadScenarioExitsWithCode2BeforeAnyParticipant) {
-  Nodes nodes("fault_bad_scenario", 206);
+  Nodes nodes("fault_bad_scenario", UAVSIM_DOMAIN_FAULT_BAD_SCENARIO);
   const std::string bad = nodes.dir() + "/bad.yaml";
   std::ofstream(bad) << "name: bad\ndt_s: -1\nagents: []\nbogus_key: 3\n";
   cli::ChildProcess& world = nodes.StartWorld(bad);
@@ -86,7 +86,7 @@ TEST(Faults, BadScenarioExitsWithCode2BeforeAnyParticipant) {
 }
 
 TEST(Faults, JoinTimeoutSaysHowManyJoined) {
-  Nodes nodes("fault_join_timeout", 207);
+  Nodes nodes("fault_join_timeout", UAVSIM_DOMAIN_FAULT_JOIN_TIMEOUT);
   nodes.StartAgent();
   cli::ChildProcess& world = nodes.StartWorld(Scenario("s3_concentric"), {"--join-timeout-s", "2"});
   ASSERT_TRUE(world.WaitFor(15.0));

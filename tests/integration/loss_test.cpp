@@ -3,7 +3,7 @@
 // ack/nack and gap messages dropped at that rate; no shared memory, no
 // data-sharing). Reliable QoS repairs the losses: the run gives the state
 // hash of the loss-free (in-process) run and the monitor's record is whole.
-// Domains 134..139.
+// Domains: tests/domains.cmake (LOSS_*).
 #include <cinttypes>
 #include <cstdio>
 
@@ -51,12 +51,12 @@ void LossyRun(const std::string& name, int percent, int domain) {
   EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
 }
 
-TEST(MessageLoss, S1IntersectionAt1PercentSameHash) { LossyRun("s1_intersection", 1, 139); }
-TEST(MessageLoss, S1IntersectionAt5PercentSameHash) { LossyRun("s1_intersection", 5, 138); }
-TEST(MessageLoss, S2HeadOnAt1PercentSameHash) { LossyRun("s2_head_on", 1, 134); }
-TEST(MessageLoss, S3ConcentricAt1PercentSameHash) { LossyRun("s3_concentric", 1, 135); }
-TEST(MessageLoss, S2HeadOnAt5PercentSameHash) { LossyRun("s2_head_on", 5, 136); }
-TEST(MessageLoss, S3ConcentricAt5PercentSameHash) { LossyRun("s3_concentric", 5, 137); }
+TEST(MessageLoss, S1IntersectionAt1PercentSameHash) { LossyRun("s1_intersection", 1, UAVSIM_DOMAIN_LOSS_S1_1); }
+TEST(MessageLoss, S1IntersectionAt5PercentSameHash) { LossyRun("s1_intersection", 5, UAVSIM_DOMAIN_LOSS_S1_5); }
+TEST(MessageLoss, S2HeadOnAt1PercentSameHash) { LossyRun("s2_head_on", 1, UAVSIM_DOMAIN_LOSS_S2_1); }
+TEST(MessageLoss, S3ConcentricAt1PercentSameHash) { LossyRun("s3_concentric", 1, UAVSIM_DOMAIN_LOSS_S3_1); }
+TEST(MessageLoss, S2HeadOnAt5PercentSameHash) { LossyRun("s2_head_on", 5, UAVSIM_DOMAIN_LOSS_S2_5); }
+TEST(MessageLoss, S3ConcentricAt5PercentSameHash) { LossyRun("s3_concentric", 5, UAVSIM_DOMAIN_LOSS_S3_5); }
 
 }  // namespace
 }  // namespace uavsim::itest

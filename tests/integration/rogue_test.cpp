@@ -3,7 +3,7 @@
 // a real agent's key from the wrong participant) and oversized ticks on the
 // run's domain while it runs. World, agents and monitor reject them (counted,
 // logged once per source, no crash) and the run's state hash and record are
-// those of the in-process run. Domains 130 and 132 (the rogue-input range).
+// those of the in-process run. Domains: tests/domains.cmake (ROGUE_*).
 #include <cinttypes>
 #include <cstdio>
 #include <regex>
@@ -102,8 +102,8 @@ void RogueRun(const std::string& name, int domain) {
   EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
 }
 
-TEST(RogueInput, S2HeadOnRejectsRogueSamplesHashUnchanged) { RogueRun("s2_head_on", 130); }
-TEST(RogueInput, S3ConcentricRejectsRogueSamplesHashUnchanged) { RogueRun("s3_concentric", 132); }
+TEST(RogueInput, S2HeadOnRejectsRogueSamplesHashUnchanged) { RogueRun("s2_head_on", UAVSIM_DOMAIN_ROGUE_S2); }
+TEST(RogueInput, S3ConcentricRejectsRogueSamplesHashUnchanged) { RogueRun("s3_concentric", UAVSIM_DOMAIN_ROGUE_S3); }
 
 }  // namespace
 }  // namespace uavsim::itest

@@ -1,7 +1,7 @@
 # Multi-host runs (issue 6): discovery settings without a network, a routed
 # network-namespace topology (root; skipped otherwise), and the container
 # files (compose, Dockerfile) checked without a container engine.
-# DDS domains 120..127.
+# DDS domains: MULTIHOST_* in tests/domains.cmake.
 if(UAVSIM_BUILD_DDS)
   add_executable(multihost_discovery_test discovery_test.cpp)
   target_link_libraries(multihost_discovery_test PRIVATE uavsim_dds GTest::gtest_main uavsim_warnings)
@@ -11,16 +11,18 @@ endif()
 
 if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   # S3 across four namespaces on separate subnets behind a router: once with
-  # the Discovery Server, once with initial peers (domains 120, 121; 122 for
-  # the control run without multi-host discovery). Skipped (77) without root.
+  # the Discovery Server, once with initial peers (first two domains of
+  # MULTIHOST_NETNS_S3; the third for the control run without multi-host discovery). Skipped (77) without root.
   add_test(NAME multihost_netns_s3
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE_DIR:uavsim-world>
-      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} s3_concentric 120 ${CMAKE_CURRENT_BINARY_DIR}/netns)
+      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} s3_concentric ${UAVSIM_DOMAIN_MULTIHOST_NETNS_S3}
+      ${CMAKE_CURRENT_BINARY_DIR}/netns)
   set_tests_properties(multihost_netns_s3 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "integration;multihost")
-  # The same with 8 agents, several per host namespace (3, 3, 2): domains 125..127.
+  # The same with 8 agents, several per host namespace (3, 3, 2).
   add_test(NAME multihost_netns_ring8
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE_DIR:uavsim-world>
-      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ring_8 125 ${CMAKE_CURRENT_BINARY_DIR}/netns_ring8)
+      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ring_8 ${UAVSIM_DOMAIN_MULTIHOST_NETNS_RING8}
+      ${CMAKE_CURRENT_BINARY_DIR}/netns_ring8)
   set_tests_properties(multihost_netns_ring8 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "integration;multihost")
 endif()
 
@@ -41,11 +43,11 @@ if(Python3_Interpreter_FOUND)
 endif()
 
 # `uavsim run --peers` / `--discovery-server` on this host: the children get
-# the options (UDP only) and fly S2 to its golden hash (domains 123, 124).
+# the options (UDP only) and fly S2 to its golden hash (MULTIHOST_RUN_FORWARDING: D, D+1).
 if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   add_test(NAME multihost_run_forwarding
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_forwarding_test.sh $<TARGET_FILE:uavsim> $<TARGET_FILE_DIR:uavsim-world>
-      ${PROJECT_SOURCE_DIR} 123
+      ${PROJECT_SOURCE_DIR} ${UAVSIM_DOMAIN_MULTIHOST_RUN_FORWARDING}
       ${CMAKE_CURRENT_BINARY_DIR}/run_forwarding)
   set_tests_properties(multihost_run_forwarding PROPERTIES TIMEOUT 150 LABELS "integration;multihost")
 endif()

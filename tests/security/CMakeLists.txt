@@ -1,12 +1,12 @@
 # DDS-Security (tests/security/dds_security_test.sh): a secured run keeps the
 # golden hash, participants without a valid certificate can neither join nor
 # inject states, and nothing of the payload is plaintext on the wire.
-# DDS domains 140..145.
+# DDS domains: SECURITY in tests/domains.cmake (two per mode).
 add_executable(uavsim-rogue rogue_participant.cpp)
 target_link_libraries(uavsim-rogue PRIVATE uavsim_dds uavsim_warnings)
 
 if(TARGET uavsim)
-  set(security_test_domain 140)
+  set(security_test_domain ${UAVSIM_DOMAIN_SECURITY})
   foreach(mode hash rogue wire)
     math(EXPR security_test_domain2 "${security_test_domain} + 1")
     add_test(NAME dds_security_${mode}
