@@ -10,6 +10,7 @@ namespace {
 using Verdict = WorldWatchdog::Verdict;
 using Clock = WorldWatchdog::Clock;
 using std::chrono::milliseconds;
+using std::chrono::seconds;
 
 const Clock::time_point t0 = Clock::time_point() + std::chrono::hours(1);
 
@@ -51,6 +52,26 @@ TEST(WorldWatchdog, StartTimeoutUntilTheFirstTickThenWorldTimeout) {
   EXPECT_EQ(w.Check(t0 + std::chrono::hours(2), true, 1), Verdict::kFine) << "between runs: no deadline";
   w.RunStarted(t0 + std::chrono::hours(2));
   EXPECT_DOUBLE_EQ(w.limit_s(), 12.0) << "a new run starts with the start timeout";
+}
+
+TEST(WorldWatchdog, ASlowRunStretchesTheDeadlineAFastOneKeepsTheTimeout) {
+  WorldWatchdog w(3.0, 12.0);
+  w.Pin("aa");
+  w.RunStarted(t0);
+  auto t = t0;
+  for (int i = 0; i < 100; ++i) w.Ticked(t += milliseconds(2));  // 500 ticks/s
+  EXPECT_DOUBLE_EQ(w.limit_s(), 3.0);
+  EXPECT_EQ(w.Check(t + milliseconds(3100), true, 1), Verdict::kSilent);
+  w.Ticked(t += milliseconds(1200));  // a loaded machine: 1.2 s between two ticks
+  EXPECT_DOUBLE_EQ(w.limit_s(), 12.0);
+  EXPECT_EQ(w.Check(t + milliseconds(11000), true, 1), Verdict::kFine) << "slow, not dead";
+  EXPECT_EQ(w.Check(t + milliseconds(12100), true, 1), Verdict::kSilent);
+  w.Ticked(t += seconds(30));
+  EXPECT_DOUBLE_EQ(w.limit_s(), 60.0) << "bounded";
+  w.RunEnded();
+  w.RunStarted(t);
+  w.Ticked(t += milliseconds(2));
+  EXPECT_DOUBLE_EQ(w.limit_s(), 3.0) << "a new run forgets the last one's slowness";
 }
 
 TEST(WorldWatchdog, ThePinnedWritersLeavingIsLostOnlyOnceItWasSeenAlive) {
