@@ -59,8 +59,11 @@ endfunction()
 # Reserved blocks for work in flight (engineers adding tests in parallel).
 uavsim_domains(RESERVED_CONSOLIDATE_B 100 103)
 uavsim_domains(RESERVED_SWARM 104 111)
-uavsim_domains(RESERVED_VISUAL 112 115)
-uavsim_domains(RESERVED_INTEROP 116 119)
+uavsim_domains(LIVE_WEBSOCKET 112)          # tests/web/
+uavsim_domains(LIVE_PAGE 113)               # tests/web/
+uavsim_domains(RESERVED_VISUAL 114 115)
+uavsim_domains(INTEROP_CYCLONE 116 117)     # tests/interop/: S3, ring_8
+uavsim_domains(RESERVED_INTEROP 118 119)
 
 # tests/multihost/
 uavsim_domains(MULTIHOST_NETNS_S3 120 122)       # Discovery Server, initial peers, control

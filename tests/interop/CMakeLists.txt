@@ -1,6 +1,6 @@
 # Interoperation with another DDS implementation (issue 14): Eclipse Cyclone
 # DDS (Debian's cyclonedds-dev, cyclonedds-tools) reads a distributed run
-# from types its own idlc generates from idl/uavsim.idl. DDS domains 116, 117.
+# from types its own idlc generates from idl/uavsim.idl. DDS domains INTEROP_CYCLONE (tests/domains.cmake).
 find_package(CycloneDDS CONFIG QUIET)
 find_program(UAVSIM_IDLC idlc)
 find_package(Python3 COMPONENTS Interpreter)
@@ -39,7 +39,7 @@ set_source_files_properties(cyclone_state_reader.c PROPERTIES COMPILE_OPTIONS "-
 # on 117. Fast DDS keeps its default transports (shared memory between its
 # own processes, UDP to Cyclone).
 if(TARGET uavsim)
-  set(cyclone_domain 116)
+  set(cyclone_domain ${UAVSIM_DOMAIN_INTEROP_CYCLONE})  # tests/domains.cmake
   foreach(s s3_concentric ring_8)
     add_test(NAME interop_cyclone_reads_${s}
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cyclone_interop_test.sh $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim>

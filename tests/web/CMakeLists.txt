@@ -37,10 +37,11 @@ set_tests_properties(record_export_mcap_ambiguous record_export_mcap_unknown_run
   FIXTURES_REQUIRED record_montecarlo)
 
 if(UAVSIM_BUILD_DDS)
-  # Real distributed runs with --live on DDS domains 112 and 113 (ports 28112, 28113).
+  # Real distributed runs with --live on DDS domains LIVE_WEBSOCKET and LIVE_PAGE
+  # (tests/domains.cmake; ports 28112, 28113).
   add_test(NAME live_websocket_client COMMAND ${UAVSIM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/live_ws_test.cjs
-    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/ring_8.yaml 28112 112)
+    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/ring_8.yaml 28112 ${UAVSIM_DOMAIN_LIVE_WEBSOCKET})
   add_test(NAME live_page_chromium COMMAND ${UAVSIM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/live_page_test.cjs
-    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/ring_8.yaml 28113 113 8 ${out}/live_page.png)
+    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/ring_8.yaml 28113 ${UAVSIM_DOMAIN_LIVE_PAGE} 8 ${out}/live_page.png)
   set_tests_properties(live_websocket_client live_page_chromium PROPERTIES ENVIRONMENT "${node_env}" TIMEOUT 180)
 endif()
