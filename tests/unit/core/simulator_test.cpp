@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+#include <string>
+
 #include "loader/scenario_loader.hpp"
 
 namespace uavsim::core {
@@ -17,6 +20,15 @@ struct PaperCase {
   const char* file;
   std::size_t agents;
 };
+
+// Readable names in test listings and ctest (gtest prints bytes otherwise).
+void PrintTo(const PaperCase& c, std::ostream* os) { *os << c.file; }
+
+std::string PaperCaseName(const ::testing::TestParamInfo<PaperCase>& info) {
+  std::string name = info.param.file;
+  name = name.substr(0, name.find('.'));  // "s1_intersection"
+  return name;
+}
 
 class PaperScenario : public ::testing::TestWithParam<PaperCase> {};
 
@@ -51,7 +63,8 @@ TEST_P(PaperScenario, AvoidanceOffCollidesOrComesCloserThanAvoidanceOn) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario,
                          ::testing::Values(PaperCase{"s1_intersection.yaml", 2}, PaperCase{"s2_head_on.yaml", 2},
-                                           PaperCase{"s3_concentric.yaml", 3}));
+                                           PaperCase{"s3_concentric.yaml", 3}),
+                         PaperCaseName);
 
 TEST(Simulator, ZeroNoiseExactHeadOnSeparates) {
   Scenario s = Load("s2_head_on.yaml");

@@ -1,0 +1,78 @@
+// core/config: the four presets of the Monte-Carlo study and the option
+// names (which the scenario files use).
+#include "core/config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace uavsim::core {
+namespace {
+
+TEST(Presets, NamesAndUnknown) {
+  EXPECT_EQ(PresetNames(), (std::vector<std::string>{"off", "point", "interval-paper", "interval"}));
+  for (const std::string& n : PresetNames()) EXPECT_TRUE(PresetConfig(n).has_value()) << n;
+  EXPECT_FALSE(PresetConfig("Interval").has_value());
+  EXPECT_FALSE(PresetConfig("").has_value());
+}
+
+TEST(Presets, IntervalIsTheDefaults) {
+  const AlgorithmConfig d;
+  const AlgorithmConfig p = *PresetConfig("interval");
+  EXPECT_EQ(p.avoidance.mode, AvoidanceMode::kInterval);
+  EXPECT_EQ(p.avoidance.safety_factor, d.avoidance.safety_factor);
+  EXPECT_EQ(p.estimator.mode, VelocityEstimatorMode::kSetMembership);
+  EXPECT_EQ(p.avoidance.intersection_space, IntersectionSpace::kAngle);
+  EXPECT_EQ(p.avoidance.empty_policy, EmptyIntersectionPolicy::kSkip);
+  EXPECT_EQ(p.avoidance.correction, CorrectionForm::kConservative);
+}
+
+TEST(Presets, OffAndPointChangeOnlyTheMode) {
+  const AlgorithmConfig d;
+  for (const auto& [name, mode] : {std::pair<std::string, AvoidanceMode>{"off", AvoidanceMode::kOff},
+                                   std::pair<std::string, AvoidanceMode>{"point", AvoidanceMode::kPoint}}) {
+    const AlgorithmConfig p = *PresetConfig(name);
+    EXPECT_EQ(p.avoidance.mode, mode) << name;
+    EXPECT_EQ(p.avoidance.safety_factor, d.avoidance.safety_factor) << name;
+    EXPECT_EQ(p.avoidance.head_on_fraction, d.avoidance.head_on_fraction) << name;
+    EXPECT_EQ(p.estimator.mode, d.estimator.mode) << name;
+    EXPECT_EQ(p.sensor.range_m, d.sensor.range_m) << name;
+  }
+}
+
+TEST(Presets, IntervalPaperIsThePapersLiteralChoices) {
+  const AlgorithmConfig p = *PresetConfig("interval-paper");
+  EXPECT_EQ(p.avoidance.mode, AvoidanceMode::kInterval);
+  EXPECT_EQ(p.estimator.mode, VelocityEstimatorMode::kPaperDifference);
+  EXPECT_EQ(p.avoidance.trigger, ThreatTrigger::kSup);
+  EXPECT_EQ(p.avoidance.safety_factor, 1.2);
+  EXPECT_EQ(p.avoidance.intersection_space, IntersectionSpace::kVector);
+  EXPECT_EQ(p.avoidance.empty_policy, EmptyIntersectionPolicy::kStop);
+  EXPECT_EQ(p.avoidance.correction, CorrectionForm::kLiteral);
+  EXPECT_EQ(p.avoidance.head_on_fraction, 0.0);
+  EXPECT_EQ(p.avoidance.miss_form, MissForm::kCrossProduct);  // Eq. 4 as written
+  EXPECT_EQ(p.avoidance.negative_tau, NegativeTau::kClip);
+  EXPECT_EQ(p.avoidance.unusable_set, UnusableSet::kDiscard);
+  EXPECT_EQ(p.avoidance.tau_horizon_s, 0.0);  // no horizon
+  // Table II sensors in every preset.
+  EXPECT_EQ(p.sensor.range_m, 250.0);
+  EXPECT_EQ(p.sensor.camera_sigma_rad, 5.208e-5);
+}
+
+TEST(OptionNames, AsWrittenInScenarioFiles) {
+  EXPECT_STREQ(ToString(VelocityEstimatorMode::kPaperDifference), "paper-difference");
+  EXPECT_STREQ(ToString(VelocityEstimatorMode::kSetMembership), "set-membership");
+  EXPECT_STREQ(ToString(AvoidanceMode::kOff), "off");
+  EXPECT_STREQ(ToString(AvoidanceMode::kPoint), "point");
+  EXPECT_STREQ(ToString(AvoidanceMode::kInterval), "interval");
+  EXPECT_STREQ(ToString(ThreatTrigger::kSup), "sup");
+  EXPECT_STREQ(ToString(ThreatTrigger::kMid), "mid");
+  EXPECT_STREQ(ToString(ThreatTrigger::kInf), "inf");
+  EXPECT_STREQ(ToString(IntersectionSpace::kVector), "vector");
+  EXPECT_STREQ(ToString(IntersectionSpace::kAngle), "angle");
+  EXPECT_STREQ(ToString(EmptyIntersectionPolicy::kStop), "stop");
+  EXPECT_STREQ(ToString(EmptyIntersectionPolicy::kSkip), "skip");
+  EXPECT_STREQ(ToString(CorrectionForm::kLiteral), "literal");
+  EXPECT_STREQ(ToString(CorrectionForm::kConservative), "conservative");
+}
+
+}  // namespace
+}  // namespace uavsim::core
