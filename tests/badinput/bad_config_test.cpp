@@ -23,6 +23,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -309,6 +310,10 @@ std::vector<std::string> CommandFor(Mode m, const std::string& scenario) {
   return {};
 }
 
+// Readable parameters in test listings and ctest (gtest prints bytes otherwise).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
+void PrintTo(Mode m, std::ostream* os) { *os << ModeName(m); }
+
 std::string Label(const char* file) {
   std::string s = file;
   for (char& ch : s) {
@@ -485,6 +490,8 @@ std::vector<Misuse> MisuseCases() {
 #endif
   return m;
 }
+
+void PrintTo(const Misuse& m, std::ostream* os) { *os << m.label; }
 
 class CliMisuse : public testing::TestWithParam<Misuse> {};
 
