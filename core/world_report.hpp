@@ -27,7 +27,6 @@
 #include <vector>
 
 #include "core/hex.hpp"
-
 #include "core/run_tracker.hpp"
 
 namespace uavsim::core {
@@ -94,7 +93,5 @@ std::optional<std::string> UnquoteReportValue(const std::string& text);
 //   state hash: c1dd80d1589bfae7
 //   wall time: 0.156 s (899.6 steps/s)
 std::string FormatRunSummary(const WorldOutcomeReport& r);
-
-// Hex16 (16 lower-case hex digits): core/hex.hpp.
 
 }  // namespace uavsim::core
