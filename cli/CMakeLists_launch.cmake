@@ -8,7 +8,7 @@ add_library(uavsim_launch STATIC
   ${CMAKE_CURRENT_LIST_DIR}/shm_cleanup.cpp
 )
 target_include_directories(uavsim_launch PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uavsim_launch PUBLIC uavsim_node_options uavsim_loader uavsim_core CLI11::CLI11 PRIVATE uavsim_warnings)
+target_link_libraries(uavsim_launch PUBLIC uavsim_node_options uavsim_loader uavsim_record uavsim_core CLI11::CLI11 PRIVATE uavsim_warnings)
 # `uavsim run` finds the node executables next to itself: they are built in
 # ${PROJECT_BINARY_DIR}/bin, and so is uavsim when this file is included
 # after its add_executable (else FindNodeBinaries also tries ../bin).

@@ -1,5 +1,6 @@
 // `uavsim export RECORD --csv DIR`: writes every table of a run record as
 // DIR/<table>.csv (header row, RFC 4180 quoting, NULL as an empty field).
+// `uavsim export RECORD --run-files DIR`: each run's files (record/run_files.hpp).
 // Exit: 0 written, 1 a file could not be written, 2 bad input (not a record).
 #pragma once
 

@@ -14,6 +14,7 @@
 #include "cli/child_process.hpp"
 #include "cli/shm_cleanup.hpp"
 #include "loader/scenario_loader.hpp"
+#include "record/run_files.hpp"
 
 namespace uavsim::cli {
 
@@ -247,7 +248,20 @@ int RunDistributed(const RunDistributedArgs& args) {
     std::printf("state hash: %s\n", kv["state_hash"].c_str());
     std::printf("wall time: %s s (%s steps/s)\n", kv["wall_s"].c_str(), kv["steps_per_s"].c_str());
     if (args.record_path.empty()) {
-      std::printf("record: %s/run-%s/summary.json\n", args.out_dir.c_str(), kv["run"].c_str());
+      // The monitor wrote OUT/record.db; the per-run files come from it.
+      const std::string db = args.out_dir + "/record.db";
+      try {
+        const record::RecordReader reader(db);
+        for (const auto& o : outcomes) {
+          const auto run = reader.FindBySourceRunId(o.at("run"));
+          if (!run) throw record::RecordError(db + ": run " + o.at("run") + " is not in the record");
+          record::WriteRunFiles(reader, *run, args.out_dir + "/" + record::RunFilesName(reader.Run(*run)));
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "uavsim: %s\n", e.what());
+        if (rc == 0) rc = 1;
+      }
+      std::printf("record: %s, %s/run-%s/summary.json\n", db.c_str(), args.out_dir.c_str(), kv["run"].c_str());
     } else {
       std::printf("record: %s\n", args.record_path.c_str());
     }

@@ -17,7 +17,7 @@ add_library(uavsim_core
   run_tracker.cpp
   simulator.cpp
   statistics.cpp
-  separation_assembler.cpp
+  step_assembler.cpp
   hex.cpp
 )
 target_include_directories(uavsim_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,8 +1,7 @@
-# The monitor: a library (the node and its recorders, unit-testable) and the thin uavsim-monitor.
+# The monitor: a library (the node and the recording pipeline, unit-testable) and the thin uavsim-monitor.
 add_library(uavsim_monitor STATIC
   monitor_node.cpp
-  file_recorder.cpp
-  db_recorder.cpp
+  recorder.cpp
 )
 target_include_directories(uavsim_monitor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavsim_monitor PUBLIC uavsim_dds uavsim_loader uavsim_record uavsim_core PRIVATE uavsim_warnings)

@@ -23,16 +23,15 @@ MonitorOptions Scaled(MonitorOptions o) {
   if (const double f = dds::LossTimeoutScale(o.node.loss_percent); f > 1.0) {
     o.world_timeout_s *= f;
     o.start_timeout_s *= f;
-    o.gap_after_s *= f;
   }
   return o;
 }
 }  // namespace
 
-MonitorNode::MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder)
+MonitorNode::MonitorNode(MonitorOptions options)
     : options_(Scaled(std::move(options))),
-      recorder_(std::move(recorder)),
       node_(options_.node, "monitor"),
+      recorder_(std::make_unique<Recorder>(options_.record_path, node_.log())),
       world_(options_.world_timeout_s, options_.start_timeout_s) {
   if (const double f = node_.loss_scale(); f > 1.0) {
     log().info("{} % loss: deadlines scaled by {:.2f} (world lost after {:.1f} s without a tick)",
@@ -52,8 +51,7 @@ MonitorNode::~MonitorNode() = default;
 
 int MonitorNode::Run() {
   node_.PublishJoin(*join_writer_, wire::ROLE_MONITOR, -1, true);
-  log().info("recording domain {} into {}", options_.node.domain_id,
-             options_.record_path.empty() ? options_.out_dir : options_.record_path);
+  log().info("recording domain {} into {}", options_.node.domain_id, options_.record_path);
   while (!shutdown_) {
     if (node_.stop().requested()) {
       log().info("signal {}: exiting", node_.stop().signal());
@@ -118,7 +116,7 @@ int MonitorNode::Run() {
 MonitorNode::RunData& MonitorNode::Data(std::uint64_t run_id) {
   auto it = runs_.find(run_id);
   if (it == runs_.end()) {
-    it = runs_.emplace(run_id, RunData(options_.gap_after_s)).first;
+    it = runs_.emplace(run_id, RunData()).first;
     it->second.info.run_id = run_id;
   }
   return it->second;
@@ -147,11 +145,6 @@ void MonitorNode::HandleAssigns() {
     r.info.agents = a.agent_count();
     r.info.scenario_yaml = a.scenario_yaml();
     r.info.perturb = a.perturb();
-    r.steps.SetScenario(*r.scenario);
-    if (const auto last = recorder_->LastRecordedStep(a.run_id())) {
-      log().warn("run {:016x}: continuing a record that holds steps up to {}", a.run_id(), *last);
-      r.steps.StartAt(*last + 1);
-    }
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
     world_.Pin(r.world_prefix);
@@ -166,8 +159,6 @@ void MonitorNode::HandleAssigns() {
         held_.push_back(h);
       }
     }
-    // Ticks may have come before the assignment too (another topic).
-    RecordCompleteSteps(r);
     log().info("run {:016x}: scenario '{}', seed {}, {} agents -> {}", a.run_id(), r.info.scenario, a.seed(),
                a.agent_count(), recorder_->Location(a.run_id()));
   });
@@ -191,9 +182,6 @@ void MonitorNode::HandleTicks() {
       return;
     }
     if (r.scenario) world_.Ticked(Clock::now());
-    r.steps.AddTick(t.step(), t.active());
-    if (t.command() == wire::TICK_END) r.steps.SetEnded(t.step());
-    RecordCompleteSteps(r);
   });
 }
 
@@ -225,64 +213,28 @@ void MonitorNode::OnState(const wire::State& s, const std::string& source) {
     Reject(r, *bad, source, "state");
     return;
   }
-  // The recorder gets every valid state, also those the separations no
-  // longer need (an agent's last state after it arrived; counted as stale).
-  recorder_->RecordState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s));
-  if (auto late = dds::CheckState(s, s.run_id(), n, {r.steps.next_step(), max_step})) {
-    r.rejects.Count(*late);
-    return;
+  // A state of a step already recorded (a duplicate, or one given up) is stale.
+  if (!recorder_->AddState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s))) {
+    r.rejects.Count(dds::Reject::kStaleStep);
   }
-  r.steps.AddState(s.step(), dds::FromWire(s));
-  RecordCompleteSteps(r);
 }
 
 void MonitorNode::Reject(RunData& r, dds::Reject why, const std::string& source, const std::string& what) {
   node_.Reject(r.rejects, why, source, what, "run " + core::Hex16(r.info.run_id) + ": ");
 }
 
-bool MonitorNode::RecordCompleteSteps(RunData& r, bool give_up) {
-  const double now_s = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-  const std::size_t gaps = r.steps.gaps().size();
-  const bool done = r.steps.Poll(now_s, give_up, [&](const core::SeparationAssembler::Step& step) {
-    recorder_->RecordSeparations(r.info.run_id, step.step, step.time_s, step.pairs);
-  });
-  for (std::size_t g = gaps; g < r.steps.gaps().size(); ++g) {
-    log().warn("run {:016x}: steps {}..{} incomplete (a tick or state sample missing): recorded as a gap",
-               r.info.run_id, r.steps.gaps()[g].first, r.steps.gaps()[g].second);
-  }
-  return done;
-}
-
 bool MonitorNode::FinishRun(RunData& r, bool give_up) {
   // Lost samples are repaired within a few heartbeats (more under loss):
-  // the summary waits up to the world timeout for the last steps.
-  const bool overdue = give_up || Clock::now() - r.summary_at > std::chrono::duration_cast<Clock::duration>(
-                                                                    std::chrono::duration<double>(options_.world_timeout_s));
-  if (!r.summary_written) {
-    r.steps.SetEnded(r.summary->outcome.steps);
-    if (!RecordCompleteSteps(r, overdue)) return false;
-    RunSummary& s = *r.summary;
-    s.events = r.events;
-    s.rejected_samples = r.rejects.Summary();
-    s.separation_gaps = r.steps.gaps();
-    recorder_->RecordSummary(r.info.run_id, s);
-    r.summary_written = true;
-    log().info("run {:016x} recorded: {} steps, {} collisions, {} lost, hash {:016x}, {} separation gaps -> {}",
-               r.info.run_id, s.outcome.steps, s.outcome.collisions, s.agents_lost, s.outcome.state_hash,
-               s.separation_gaps.size(), recorder_->Location(r.info.run_id));
-  }
-  if (recorder_->Busy(r.info.run_id)) {
-    if (!overdue) return false;
-    recorder_->GiveUp(r.info.run_id);
-  }
-  return true;
+  // the record waits up to the world timeout for the last steps.
+  const bool overdue = give_up || Clock::now() - r.summary_at > dds::Seconds(options_.world_timeout_s);
+  recorder_->SetRejected(r.info.run_id, r.rejects.Summary());
+  return recorder_->Service(r.info.run_id, overdue);
 }
 
 void MonitorNode::ServiceRuns() {
   for (auto it = runs_.begin(); it != runs_.end();) {
     RunData& r = it->second;
     if (!r.summary) {
-      RecordCompleteSteps(r);  // gives up a blocked step after gap_after_s
       ++it;
       continue;
     }
@@ -305,8 +257,7 @@ void MonitorNode::HandleEvents() {
       return;
     }
     const core::Event ev = dds::FromWire(e);
-    r.events.push_back(ev);
-    recorder_->RecordEvent(e.run_id(), ev);
+    recorder_->AddEvent(e.run_id(), ev);
     if (ev.type == core::EventType::kLost) log().warn("run {:016x}: agent {} lost", e.run_id(), ev.agent_a);
   });
 }
@@ -325,7 +276,7 @@ void MonitorNode::HandleOutcomes() {
       return;
     }
     // Events are reliable and come from the same writer participant, but on
-    // another topic: take what is there before the summary is cut.
+    // another topic: take what is there before the outcome closes the run.
     HandleEvents();
     if (r.summary) return;  // a duplicate
     RunSummary summary;
@@ -334,7 +285,8 @@ void MonitorNode::HandleOutcomes() {
     summary.agents_lost = o.agents_lost();
     r.summary = summary;
     r.summary_at = Clock::now();
-    // Written by ServiceRuns once the run's steps are recorded (or overdue).
+    recorder_->SetOutcome(o.run_id(), summary);
+    // Closed by ServiceRuns once the run's steps are recorded (or overdue).
   });
 }
 

@@ -1,9 +1,10 @@
-// The monitor process: subscribes to every uavsim topic and writes the run
-// record through a RunRecorder: per-step separations (from the agents' state
-// samples and the tick's active set), every event, and the per-run summary
-// when the outcome arrives. Announces itself on uavsim/join (role monitor)
-// so the world can wait for it. Exits on the shutdown command, on a signal,
-// or by itself when the world is gone.
+// The monitor process: subscribes to every uavsim topic, validates what it
+// receives (dds/validation.hpp; a run's states only from the participant
+// flying the slot, its ticks only from the world that assigned it) and
+// feeds the run record's one pipeline (recorder.hpp: core::StepAssembler
+// into the SQLite record, and the StepObservers). Announces itself on
+// uavsim/join (role monitor) so the world can wait for it. Exits on the
+// world's shutdown command, on a signal, or by itself when the world is gone.
 #pragma once
 
 #include <chrono>
@@ -19,30 +20,28 @@
 #include <spdlog/logger.h>
 
 #include "core/scenario.hpp"
-#include "core/separation_assembler.hpp"
 #include "dds/node.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
-#include "monitor/run_recorder.hpp"
+#include "monitor/recorder.hpp"
+#include "monitor/step_observer.hpp"
 
 namespace uavsim::monitor {
 
 struct MonitorOptions {
   dds::NodeOptions node;
-  std::string out_dir = "out";
-  std::string record_path;       // SQLite run record (--record); empty = files under out_dir
+  std::string record_path;       // the SQLite run record (created or appended to)
   double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
   double start_timeout_s = 12.0; // the same before the run's first tick (the world's start phase)
-  // A step whose tick or states are still incomplete this long after a later
-  // step (or the outcome) came is recorded as a gap, so one lost sample
-  // cannot hold back the rest of the run.
-  double gap_after_s = 1.0;
 };
 
 class MonitorNode {
  public:
-  MonitorNode(MonitorOptions options, std::unique_ptr<RunRecorder> recorder);
+  // Throws record::RecordError if options.record_path is not a run record.
+  explicit MonitorNode(MonitorOptions options);
   ~MonitorNode();
+  // `observer` gets every assembled step of every run (must outlive the node).
+  void AddObserver(StepObserver& observer) { recorder_->AddObserver(observer); }
   // Exit codes: dds::kExitOk (shutdown command or signal), dds::kExitWorldLost.
   int Run();
 
@@ -51,15 +50,11 @@ class MonitorNode {
   struct RunData {
     RunInfo info;
     std::optional<core::Scenario> scenario;
-    explicit RunData(double gap_after_s) : steps(gap_after_s) {}
-    core::SeparationAssembler steps;  // ticks + states -> separations, gaps
-    std::vector<core::Event> events;
     dds::RejectCounter rejects;
     std::vector<std::string> slot_prefix;  // participant flying each slot (from the assignment)
     std::string world_prefix;              // participant that assigned the run
-    std::optional<RunSummary> summary;  // the outcome came; written once the steps are
+    std::optional<RunSummary> summary;     // the outcome came; recorded once the steps are
     Clock::time_point summary_at;
-    bool summary_written = false;
   };
   RunData& Data(std::uint64_t run_id);
   void HandleAssigns();
@@ -72,18 +67,15 @@ class MonitorNode {
   void Reject(RunData& r, dds::Reject why, const std::string& source, const std::string& what);
   void HandleEvents();
   void HandleOutcomes();
-  // Records the separations of every step now complete (gives up blocked
-  // steps as gaps, at once with `give_up`); true when none is pending.
-  bool RecordCompleteSteps(RunData& r, bool give_up = false);
-  // Writes the summary of a run whose outcome came, once its steps are
+  // Closes the record of a run whose outcome came, once its steps are
   // recorded or overdue (or at once with `give_up`); true when closed.
   bool FinishRun(RunData& r, bool give_up = false);
   void ServiceRuns();
   spdlog::logger& log() { return node_.log(); }
 
   MonitorOptions options_;
-  std::unique_ptr<RunRecorder> recorder_;
   dds::Node node_;
+  std::unique_ptr<Recorder> recorder_;
   dds::WorldWatchdog world_;
   std::unique_ptr<dds::AssignReader> assign_reader_;
   std::unique_ptr<dds::TickReader> tick_reader_;

@@ -6,6 +6,7 @@ add_library(uavsim_record STATIC
   record_writer.cpp
   record_reader.cpp
   record_csv.cpp
+  run_files.cpp
 )
 target_include_directories(uavsim_record PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavsim_record

@@ -34,6 +34,10 @@ void RecordReader::WriteCsv(const std::string& table, std::ostream& out) const {
   if (std::find(tables.begin(), tables.end(), table) == tables.end()) {
     throw std::invalid_argument("RecordReader::WriteCsv: no table '" + table + "' in the run record schema");
   }
+  if (table == "monitor_notes" && !impl_->db.TableExists(table)) {  // a record older than the table
+    out << "run_id,wall_time_s,agents_lost,rejected_samples\n";
+    return;
+  }
   // The table name is one of the fixed list above, never user text.
   Statement s(impl_->db, "SELECT * FROM " + table + (table == "meta" ? " ORDER BY key" : ""));
   for (int i = 0; i < s.Columns(); ++i) out << (i ? "," : "") << Field(s.ColumnName(i));

@@ -171,6 +171,33 @@ std::vector<core::Event> RecordReader::Events(std::int64_t run_id) const {
   return out;
 }
 
+std::vector<SeparationRow> RecordReader::Separations(std::int64_t run_id) const {
+  Statement s(impl_->db,
+              "SELECT step, time_s, agent_a, agent_b, distance_m, clearance_m FROM separations WHERE run_id = ? "
+              "ORDER BY step, agent_a, agent_b");
+  s.Bind(1, run_id);
+  std::vector<SeparationRow> out;
+  while (s.Step()) {
+    out.push_back({U64(s.Int(0)), s.Real(1), U32(s.Int(2)), U32(s.Int(3)), s.Real(4), s.Real(5)});
+  }
+  return out;
+}
+
+std::optional<MonitorNotes> RecordReader::Notes(std::int64_t run_id) const {
+  if (!impl_->db.TableExists("monitor_notes")) return std::nullopt;  // a record older than the table
+  Statement s(impl_->db, "SELECT wall_time_s, agents_lost, rejected_samples FROM monitor_notes WHERE run_id = ?");
+  s.Bind(1, run_id);
+  if (!s.Step()) return std::nullopt;
+  return MonitorNotes{s.Real(0), U32(s.Int(1)), s.Text(2)};
+}
+
+std::optional<std::int64_t> RecordReader::FindBySourceRunId(const std::string& source_run_id) const {
+  Statement s(impl_->db, "SELECT run_id FROM runs WHERE source_run_id = ? ORDER BY run_id DESC");
+  s.Bind(1, source_run_id);
+  if (!s.Step()) return std::nullopt;
+  return s.Int(0);
+}
+
 std::vector<GapRow> RecordReader::Gaps(std::int64_t run_id) const {
   Statement s(impl_->db, "SELECT from_step, to_step, reason FROM gaps WHERE run_id = ? ORDER BY from_step");
   s.Bind(1, run_id);
@@ -228,7 +255,8 @@ std::optional<ComputeMax> RecordReader::MaxComputeUs(std::int64_t run_id) const 
 
 const std::vector<std::string>& RecordReader::Tables() {
   static const std::vector<std::string> kTables = {"meta",   "runs",      "agents",   "states", "separations",
-                                                   "events", "decisions", "commands", "pairs",  "gaps"};
+                                                   "events", "decisions", "commands", "pairs",  "gaps",
+                                                   "monitor_notes"};
   return kTables;
 }
 

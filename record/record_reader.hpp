@@ -60,6 +60,24 @@ struct AgentRow {
   std::string final_status;
 };
 
+// What the monitor counted about a distributed run beyond the outcome
+// (table monitor_notes; absent for in-process runs and older records).
+struct MonitorNotes {
+  double wall_time_s = 0.0;      // the world's wall time of the run
+  std::uint32_t agents_lost = 0;  // agents the world declared lost
+  std::string rejected_samples;  // the monitor's validation counters, e.g. "none", "stale-step 2"
+};
+
+// One row of the separations table.
+struct SeparationRow {
+  std::uint64_t step = 0;
+  double time_s = 0.0;
+  std::uint32_t agent_a = 0;
+  std::uint32_t agent_b = 0;
+  double distance_m = 0.0;
+  double clearance_m = 0.0;
+};
+
 struct GapRow {
   std::uint64_t from_step = 0;
   std::uint64_t to_step = 0;
@@ -87,6 +105,11 @@ class RecordReader {
   std::vector<core::PairSeparation> Pairs(std::int64_t run_id) const;  // (a, b) order
   std::vector<core::Event> Events(std::int64_t run_id) const;          // step order
   std::vector<GapRow> Gaps(std::int64_t run_id) const;
+  std::vector<SeparationRow> Separations(std::int64_t run_id) const;  // (step, a, b) order
+  // The monitor's notes of a distributed run (nullopt if none).
+  std::optional<MonitorNotes> Notes(std::int64_t run_id) const;
+  // The run whose source_run_id (the world's run id) is `source_run_id`, if any.
+  std::optional<std::int64_t> FindBySourceRunId(const std::string& source_run_id) const;
   // Every recorded step: states (id order) and compute times (0 where not
   // recorded); decisions are not read back.
   std::vector<core::StepRecord> Steps(std::int64_t run_id) const;

@@ -271,6 +271,13 @@ void RecordWriter::AddEvents(std::int64_t run_id, const std::vector<core::Event>
   }
 }
 
+void RecordWriter::SetMonitorNotes(std::int64_t run_id, const MonitorNotes& notes) {
+  Find(run_id, "SetMonitorNotes");
+  Begin();
+  Statement s(impl_->db, "INSERT OR REPLACE INTO monitor_notes VALUES (?, ?, ?, ?)");
+  s.Bind(1, run_id).Bind(2, notes.wall_time_s).Bind(3, AsSqlInt(notes.agents_lost)).Bind(4, notes.rejected_samples).Run();
+}
+
 void RecordWriter::MarkGap(std::int64_t run_id, std::uint64_t from_step, std::uint64_t to_step,
                            const std::string& reason) {
   Find(run_id, "MarkGap");

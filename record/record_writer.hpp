@@ -27,6 +27,7 @@
 #include "core/scenario.hpp"
 #include "core/simulator.hpp"
 #include "record/record_error.hpp"
+#include "record/record_reader.hpp"
 
 namespace uavsim::record {
 
@@ -84,6 +85,8 @@ class RecordWriter {
   // a step after a hole records the hole as a gap ("steps not received").
   void AddStep(std::int64_t run_id, const core::StepRecord& rec);
   void AddEvents(std::int64_t run_id, const std::vector<core::Event>& events);
+  // The monitor's counts of a distributed run (table monitor_notes).
+  void SetMonitorNotes(std::int64_t run_id, const MonitorNotes& notes);
   // Records that steps from_step..to_step (inclusive) are missing and why.
   void MarkGap(std::int64_t run_id, std::uint64_t from_step, std::uint64_t to_step, const std::string& reason);
 

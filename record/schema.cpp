@@ -166,6 +166,17 @@ void CheckIsRecord(Database& db) {
   }
 }
 
+// Added after schema version 1 without a version change: older readers
+// ignore it, and a writer adds it to an older record it appends to.
+constexpr const char* kMonitorNotes = R"sql(
+CREATE TABLE IF NOT EXISTS monitor_notes (
+  run_id INTEGER PRIMARY KEY REFERENCES runs (run_id),
+  wall_time_s REAL NOT NULL,
+  agents_lost INTEGER NOT NULL,
+  rejected_samples TEXT NOT NULL
+);
+)sql";
+
 void PrepareForWriting(Database& db, const std::string& created_by) {
   if (IsEmptyDatabase(db)) {
     db.Exec("BEGIN IMMEDIATE");
@@ -180,6 +191,7 @@ void PrepareForWriting(Database& db, const std::string& created_by) {
   } else {
     CheckIsRecord(db);
   }
+  db.Exec(kMonitorNotes);
   // WAL: a reader never blocks the writer, and a writer killed mid-batch
   // leaves the database as of its last commit.
   Statement wal(db, "PRAGMA journal_mode = WAL");

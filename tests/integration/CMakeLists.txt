@@ -8,7 +8,7 @@ add_executable(integration_tests
   rogue_test.cpp
   loss_test.cpp
 )
-target_link_libraries(integration_tests PRIVATE uavsim_launch uavsim_loader uavsim_core GTest::gtest_main
+target_link_libraries(integration_tests PRIVATE uavsim_launch uavsim_loader uavsim_record uavsim_core GTest::gtest_main
   Threads::Threads uavsim_warnings)
 target_compile_definitions(integration_tests PRIVATE
   UAVSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"

@@ -9,11 +9,10 @@
 #   MODE=db:   `uavsim check RECORD CHECKS` passes in full (state hash equal
 #              to the golden one: every step recorded exactly, no gap; the
 #              run completed) and the record holds one run;
-#   MODE=file: the file recorder measures separations from ticks, which a
-#              new reader does not get again, so the steps between the last
-#              recorded one and the first tick the new monitor sees must be
-#              an explicit gap: summary.json has the golden hash and lists
-#              the gap(s); every step of the reference run is either in
+#   MODE=file: the monitor records into --out DIR (DIR/record.db) and the
+#              run's files come from `uavsim export --run-files`:
+#              summary.json has the golden hash and lists the gap(s), if
+#              any; every step of the reference run is either in
 #              separations.csv, with the reference's values, or inside a
 #              listed gap, never both, and the gaps are within the run.
 # Every wait is bounded; every process is killed by PID on exit.
@@ -91,7 +90,8 @@ if [ "$mode" = db ]; then
   runs=$(python3 -c 'import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute("SELECT count(*) FROM runs").fetchone()[0])' "$work/run.db")
   [ "$runs" -eq 1 ] || { echo "expected 1 run in the record, got $runs" >&2; exit 1; }
 else
-  summary=$(ls "$work"/out/run-*/summary.json)
+  "$uavsim" export "$work/out/record.db" --run-files "$work/files" >/dev/null || exit 1
+  summary=$(ls "$work"/files/run-*/summary.json)
   grep -q "\"state_hash\": \"$golden\"" "$summary" || { echo "summary hash is not $golden" >&2; cat "$summary" >&2; exit 1; }
   "$uavsim" run --in-process "$scenario" --seed 1 --record "$work/ref.db" >/dev/null || exit 1
   python3 - "$summary" "$(dirname "$summary")/separations.csv" "$work/ref.db" <<'PY' || exit 1

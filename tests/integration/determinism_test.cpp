@@ -16,7 +16,7 @@ namespace {
 void ExpectSameHash(const std::string& name, int domain) {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
-  const long separation_rows = SeparationCsvLines(scenario, reference);
+  const long separation_rows = SeparationRows(scenario, reference);
 
   Nodes nodes("determinism_" + name, domain);
   cli::ChildProcess& monitor = nodes.StartMonitor();
@@ -34,12 +34,17 @@ void ExpectSameHash(const std::string& name, int domain) {
   // Agents and monitor leave on the world's shutdown command.
   EXPECT_TRUE(nodes.WaitAll(10.0)) << "processes still running 10 s after the world";
   EXPECT_EQ(monitor.exit_code(), 0) << nodes.StderrOf(monitor);
-  const std::string summary = ReadFile(nodes.out_dir() + "/run-" + outcome.at("run") + "/summary.json");
-  EXPECT_NE(summary.find("\"state_hash\": \"" + Hex(reference.outcome.state_hash) + "\""), std::string::npos)
-      << summary;
-  const std::string separations = ReadFile(nodes.out_dir() + "/run-" + outcome.at("run") + "/separations.csv");
-  // One row per pair active at each step, as the reference run's states give.
-  EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
+  // The monitor's record: complete, every state bit for bit, one separation
+  // row per pair active at each step, as the reference run's states give.
+  const record::RecordReader reader(nodes.record_path());
+  const std::int64_t id = RecordRunOf(reader, outcome.at("run"));
+  const record::RunRow run = reader.Run(id);
+  EXPECT_EQ(run.status, "complete");
+  ASSERT_TRUE(run.outcome);
+  EXPECT_EQ(run.outcome->state_hash, Hex(reference.outcome.state_hash));
+  EXPECT_EQ(reader.HashOfStates(id), reference.outcome.state_hash);
+  EXPECT_TRUE(reader.Gaps(id).empty());
+  EXPECT_EQ(static_cast<long>(reader.Separations(id).size()), separation_rows);
 }
 
 // Domain ids 201..232 are the integration tests' (uavsim run picks 1..200).

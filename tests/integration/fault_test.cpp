@@ -2,6 +2,7 @@
 // declared lost within the deadline and the run completes with the others;
 // a killed world makes agents and monitor exit by themselves; a bad scenario
 // and missing agents fail the world cleanly.
+#include <algorithm>
 #include <csignal>
 #include <chrono>
 #include <cstdio>
@@ -51,9 +52,14 @@ TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
   EXPECT_EQ(outcome.at("end"), "no_active_agents");
   EXPECT_TRUE(nodes.WaitAll(10.0));
   EXPECT_EQ(monitor.exit_code(), 0);
-  const std::string summary = ReadFile(nodes.out_dir() + "/run-" + outcome.at("run") + "/summary.json");
-  EXPECT_NE(summary.find("\"type\": \"lost\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"agents_lost\": 1"), std::string::npos) << summary;
+  const record::RecordReader reader(nodes.record_path());
+  const std::int64_t id = RecordRunOf(reader, outcome.at("run"));
+  const std::vector<core::Event> events = reader.Events(id);
+  EXPECT_EQ(std::count_if(events.begin(), events.end(), [](const core::Event& e) { return e.type == core::EventType::kLost; }), 1);
+  const std::optional<record::MonitorNotes> notes = reader.Notes(id);
+  ASSERT_TRUE(notes);
+  EXPECT_EQ(notes->agents_lost, 1u);
+  EXPECT_EQ(reader.Run(id).status, "complete");
 }
 
 TEST(Faults, AgentsAndMonitorExitWhenTheWorldIsKilled) {

@@ -19,7 +19,7 @@ namespace {
 void LossyRun(const std::string& name, int percent, int domain) {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
-  const long separation_rows = SeparationCsvLines(scenario, reference);
+  const long separation_rows = SeparationRows(scenario, reference);
   const std::vector<std::string> loss{"--loss-percent", std::to_string(percent)};
   Nodes nodes("loss_" + name + "_" + std::to_string(percent), domain);
   cli::ChildProcess& monitor = nodes.StartMonitor(loss);
@@ -43,12 +43,14 @@ void LossyRun(const std::string& name, int percent, int domain) {
   EXPECT_TRUE(nodes.WaitAll(20.0)) << "processes still running 20 s after the world";
   EXPECT_EQ(monitor.exit_code(), 0) << nodes.StderrOf(monitor);
   for (cli::ChildProcess* agent : nodes.agents()) EXPECT_EQ(agent->exit_code(), 0) << nodes.StderrOf(*agent);
-  const std::string dir = nodes.out_dir() + "/run-" + outcome.at("run");
-  const std::string summary = ReadFile(dir + "/summary.json");
-  EXPECT_NE(summary.find("\"state_hash\": \"" + Hex(reference.outcome.state_hash) + "\""), std::string::npos)
-      << summary;
-  const std::string separations = ReadFile(dir + "/separations.csv");
-  EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
+  // The monitor recorded every step despite the loss (repaired samples).
+  const record::RecordReader reader(nodes.record_path());
+  const std::int64_t id = RecordRunOf(reader, outcome.at("run"));
+  ASSERT_TRUE(reader.Run(id).outcome);
+  EXPECT_EQ(reader.Run(id).outcome->state_hash, Hex(reference.outcome.state_hash));
+  EXPECT_EQ(reader.HashOfStates(id), reference.outcome.state_hash);
+  EXPECT_TRUE(reader.Gaps(id).empty());
+  EXPECT_EQ(static_cast<long>(reader.Separations(id).size()), separation_rows);
 }
 
 TEST(MessageLoss, S1IntersectionAt1PercentSameHash) { LossyRun("s1_intersection", 1, 139); }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "core/hex.hpp"
@@ -136,12 +137,18 @@ bool Nodes::WaitAll(double timeout_s) {
 
 std::string Hex(std::uint64_t v) { return core::Hex16(v); }
 
-long SeparationCsvLines(const core::Scenario& scenario, const core::RunResult& reference) {
-  long lines = 1;  // the header
+long SeparationRows(const core::Scenario& scenario, const core::RunResult& reference) {
+  long rows = 0;
   for (const auto& step : reference.steps) {
-    lines += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
+    rows += static_cast<long>(core::RunTracker::Separations(scenario, step.states).size());
   }
-  return lines;
+  return rows;
+}
+
+std::int64_t RecordRunOf(const record::RecordReader& reader, const std::string& source_run_id) {
+  const std::optional<std::int64_t> id = reader.FindBySourceRunId(source_run_id);
+  if (!id) throw std::runtime_error(reader.path() + ": no run with source_run_id " + source_run_id);
+  return *id;
 }
 
 }  // namespace uavsim::itest

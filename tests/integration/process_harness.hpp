@@ -15,6 +15,7 @@
 #include "cli/child_process.hpp"
 #include "cli/shm_cleanup.hpp"
 #include "core/simulator.hpp"
+#include "record/record_reader.hpp"
 
 namespace uavsim::itest {
 
@@ -23,9 +24,12 @@ std::string SourceDir();    // the source tree (scenarios, profiles)
 std::string Scenario(const std::string& name);  // config/scenarios/<name>.yaml
 // 16 lower-case hex digits, as uavsim prints state hashes.
 std::string Hex(std::uint64_t v);
-// Lines of the monitor's separations.csv for the run `reference` (kept
-// states): the header plus one row per pair active at each step.
-long SeparationCsvLines(const core::Scenario& scenario, const core::RunResult& reference);
+// Rows of the separations table for the run `reference` (kept states): one
+// per pair active at each step.
+long SeparationRows(const core::Scenario& scenario, const core::RunResult& reference);
+// The record run of the world's run `source_run_id` (16 hex digits) in
+// `reader`; fails the test (throws) if it is not there.
+std::int64_t RecordRunOf(const record::RecordReader& reader, const std::string& source_run_id);
 
 std::string ReadFile(const std::string& path);
 // Polls `path` until it contains `needle` or `timeout_s` passes.
@@ -50,6 +54,8 @@ class Nodes {
 
   const std::string& dir() const { return dir_; }
   std::string out_dir() const { return dir_ + "/record"; }
+  // The monitor's run record (StartMonitor gives it --out out_dir()).
+  std::string record_path() const { return out_dir() + "/record.db"; }
   std::string StdoutOf(const cli::ChildProcess& p) const;
   std::string StderrOf(const cli::ChildProcess& p) const;
   std::vector<cli::ChildProcess*> agents();

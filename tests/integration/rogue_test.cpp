@@ -41,7 +41,7 @@ void ExpectKinds(const std::string& what, const std::string& line, const std::ve
 void RogueRun(const std::string& name, int domain) {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
-  const long separation_rows = SeparationCsvLines(scenario, reference);
+  const long separation_rows = SeparationRows(scenario, reference);
 
   Nodes nodes("rogue_" + name, domain);
   cli::ChildProcess& monitor = nodes.StartMonitor();
@@ -92,14 +92,16 @@ void RogueRun(const std::string& name, int domain) {
   const std::string monitor_err = nodes.StderrOf(monitor);
   EXPECT_EQ(Occurrences(monitor_err, "sample from " + rogue_prefix), 1u) << monitor_err;
   ExpectKinds("monitor", LineWith(monitor_err, "rejected samples of no assigned run:"), {"wrong-run"});
-  const std::string dir = nodes.out_dir() + "/run-" + outcome.at("run");
-  const std::string summary = ReadFile(dir + "/summary.json");
-  EXPECT_NE(summary.find("\"state_hash\": \"" + Hex(reference.outcome.state_hash) + "\""), std::string::npos)
-      << summary;
-  ExpectKinds("monitor", LineWith(summary, "\"rejected_samples\""),
+  const record::RecordReader reader(nodes.record_path());
+  const std::int64_t id = RecordRunOf(reader, outcome.at("run"));
+  ASSERT_TRUE(reader.Run(id).outcome);
+  EXPECT_EQ(reader.Run(id).outcome->state_hash, Hex(reference.outcome.state_hash));
+  EXPECT_EQ(reader.HashOfStates(id), reference.outcome.state_hash);
+  const std::optional<record::MonitorNotes> notes = reader.Notes(id);
+  ASSERT_TRUE(notes);
+  ExpectKinds("monitor", notes->rejected_samples,
               {"non-finite", "future-step", "unknown-agent", "foreign-writer", "oversized"});
-  const std::string separations = ReadFile(dir + "/separations.csv");
-  EXPECT_EQ(std::count(separations.begin(), separations.end(), '\n'), separation_rows);
+  EXPECT_EQ(static_cast<long>(reader.Separations(id).size()), separation_rows);
 }
 
 TEST(RogueInput, S2HeadOnRejectsRogueSamplesHashUnchanged) { RogueRun("s2_head_on", 130); }
