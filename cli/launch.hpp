@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/world_report.hpp"
 #include "dds/node_options.hpp"
 
 namespace uavsim::cli {
@@ -29,9 +30,10 @@ struct RunDistributedArgs {
   double speed = 1.0;                      // --speed: real-time factor
   std::string out_dir = "out";             // --out: the monitor's run records
   std::string record_path;                 // --record: the monitor writes this SQLite run record instead
+  std::optional<int> live_port;            // --live PORT: the monitor serves the live view (3-D page, Foxglove)
   int verbosity = 0;                       // -v (repeatable): children's log level
   double join_timeout_s = 30.0;            // --join-timeout-s
-  double lost_deadline_s = 2.0;            // --lost-deadline-s
+  double lost_deadline_s = 1.5;            // --lost-deadline-s (the floor of the world's adaptive deadline)
   double grace_s = 3.0;                    // SIGTERM -> SIGKILL grace period
   dds::NodeOptions node;                   // --profiles, ...: forwarded to every child
   // Monte Carlo (uavsim montecarlo): the same processes serve `runs` runs,
@@ -41,8 +43,8 @@ struct RunDistributedArgs {
   bool step_progress = true;               // print "step k / n" on stderr
 };
 
-// The world's "outcome key=value ..." line of one run, as a map.
-using OutcomeFields = std::map<std::string, std::string>;
+// The world's outcome report of one run (core/world_report.hpp).
+using OutcomeFields = core::WorldOutcomeReport;
 
 // Starts monitor, agents and world for `args` (args.runs runs), forwards
 // signals, waits, stops every child and cleans /dev/shm. Calls `on_outcome`

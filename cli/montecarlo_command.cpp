@@ -48,6 +48,9 @@ double NowUs() {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// The mode that keeps each scenario file's own algorithm section.
+constexpr const char* kScenarioMode = "scenario";
+
 std::vector<std::string> SplitModes(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -186,7 +189,7 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
     std::vector<OutcomeFields> outcomes;
     const int rc = LaunchDistributed(a, outcomes, [&](const OutcomeFields&) { progress.Tick(); });
     if (rc != 0 || outcomes.size() != opt.runs) {
-      std::cerr << "uavsim montecarlo: " << cells[c].name << ": the distributed study stopped after "
+      std::cerr << "uavsim: error: montecarlo: " << cells[c].name << ": the distributed study stopped after "
                 << outcomes.size() << " of " << opt.runs << " runs (exit " << rc << ")\n";
       return rc != 0 ? rc : 1;
     }
@@ -194,23 +197,24 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
     std::map<std::string, std::int64_t> by_source;
     for (const record::RunRow& row : reader.Runs()) by_source[row.source_run_id] = row.run_id;
     for (std::uint64_t i = 0; i < opt.runs; ++i) {
-      OutcomeFields& o = outcomes[i];
-      const auto it = by_source.find(o["run"]);
+      const OutcomeFields& o = outcomes[i];
+      const std::string run = core::Hex16(o.run_id);
+      const auto it = by_source.find(run);
       if (it == by_source.end()) {
-        std::cerr << "uavsim montecarlo: run " << o["run"] << " (seed " << o["seed"] << ") is not in " << record << "\n";
+        std::cerr << "uavsim: error: montecarlo: run " << run << " (seed " << o.seed << ") is not in " << record << "\n";
         return 1;
       }
       core::RunSummary summary = SummaryFromRecord(reader, it->second);
-      const std::string hex = core::Hex16(summary.state_hash);
-      if (o["state_hash"] != hex || o["seed"] != std::to_string(opt.seed + i)) {
-        std::cerr << "uavsim montecarlo: run " << o["run"] << ": the record says seed " << summary.seed << " hash "
-                  << hex << ", the world seed " << o["seed"] << " hash " << o["state_hash"] << "\n";
+      if (o.state_hash != summary.state_hash || o.seed != opt.seed + i) {
+        std::cerr << "uavsim: error: montecarlo: run " << run << ": the record says seed " << summary.seed << " hash "
+                  << core::Hex16(summary.state_hash) << ", the world seed " << o.seed << " hash "
+                  << core::Hex16(o.state_hash) << "\n";
         return 1;
       }
       const auto gaps = reader.Gaps(it->second);
       if (!gaps.empty()) {
-        std::cerr << "uavsim montecarlo: warning: run " << o["run"] << " (seed " << o["seed"] << ") has "
-                  << gaps.size() << " gap(s) in " << record << "; its compute times are partial\n";
+        std::cerr << "uavsim: warning: montecarlo: run " << run << " (seed " << o.seed << ") has " << gaps.size()
+                  << " gap(s) in " << record << "; its compute times are partial\n";
       }
       results[c][i] = std::move(summary);
     }
@@ -222,23 +226,23 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
 int Run(const Options& opt) {
 #ifndef UAVSIM_WITH_DDS
   if (!opt.in_process) {
-    std::cerr << "uavsim montecarlo: only --in-process is available in this build\n";
+    std::cerr << "uavsim: error: montecarlo: only --in-process is available in this build\n";
     return 2;
   }
 #endif
   const std::vector<std::string> modes = SplitModes(opt.modes);
   if (modes.empty()) {
-    std::cerr << "uavsim montecarlo: --modes is empty\n";
+    std::cerr << "uavsim: error: montecarlo: --modes is empty\n";
     return 2;
   }
   for (const std::string& m : modes) {
-    if (!core::PresetConfig(m)) {
-      std::cerr << "uavsim montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval)\n";
+    if (m != kScenarioMode && !core::PresetConfig(m)) {
+      std::cerr << "uavsim: error: montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval, scenario)\n";
       return 2;
     }
   }
   if (opt.runs == 0) {
-    std::cerr << "uavsim montecarlo: --runs must be >= 1\n";
+    std::cerr << "uavsim: error: montecarlo: --runs must be >= 1\n";
     return 2;
   }
   // Load everything first: a bad file stops before any run.
@@ -254,8 +258,10 @@ int Run(const Options& opt) {
   for (const core::Scenario& s : scenarios) {
     for (const std::string& m : modes) {
       core::Scenario c = s;
-      c.algorithm = *core::PresetConfig(m);
-      c.algorithm.sensor = s.algorithm.sensor;  // the scenario's sensors, the mode's algorithm
+      if (m != kScenarioMode) {
+        c.algorithm = *core::PresetConfig(m);
+        c.algorithm.sensor = s.algorithm.sensor;  // the scenario's sensors, the mode's algorithm
+      }
       cells.push_back(c);
       rows.push_back({s.name, m, static_cast<std::uint32_t>(s.agents.size()), {}});
     }
@@ -295,7 +301,7 @@ int Run(const Options& opt) {
   for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   if (!error.empty()) {
-    std::cerr << "uavsim montecarlo: a run failed: " << error << "\n";
+    std::cerr << "uavsim: error: montecarlo: a run failed: " << error << "\n";
     return 1;
   }
   return PrintTable(opt, rows, results, "in-process on " + std::to_string(threads) + " threads",
@@ -320,7 +326,7 @@ int PrintTable(const Options& opt, std::vector<TableRow>& rows,
       std::ofstream f(tmp);
       f << table;
       if (!f) {
-        std::cerr << "uavsim montecarlo: cannot write " << opt.markdown << "\n";
+        std::cerr << "uavsim: error: montecarlo: cannot write " << opt.markdown << "\n";
         return 1;
       }
     }
@@ -342,13 +348,16 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")
+  cmd->add_option("--modes", opt->modes,
+                  "Comma-separated: off, point, interval-paper, interval, scenario (the file's own algorithm)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
             const std::vector<std::string> modes = SplitModes(value);
             if (modes.empty()) return "--modes is empty";
             for (const std::string& m : modes) {
-              if (!core::PresetConfig(m)) return "unknown mode '" + m + "' (known: off, point, interval-paper, interval)";
+              if (m != kScenarioMode && !core::PresetConfig(m)) {
+                return "unknown mode '" + m + "' (known: off, point, interval-paper, interval, scenario)";
+              }
             }
             return "";
           },

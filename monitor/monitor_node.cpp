@@ -45,6 +45,10 @@ MonitorNode::MonitorNode(MonitorOptions options)
   event_reader_ = std::make_unique<dds::EventReader>(p, dds::kEventTopic, w);
   outcome_reader_ = std::make_unique<dds::OutcomeReader>(p, dds::kOutcomeTopic, w);
   join_writer_ = std::make_unique<dds::JoinWriter>(p, dds::kJoinTopic, w);
+  if (options_.live) {
+    live_steps_.feed = options_.live;
+    recorder_->AddObserver(live_steps_);
+  }
 }
 
 MonitorNode::~MonitorNode() = default;
@@ -145,6 +149,8 @@ void MonitorNode::HandleAssigns() {
     r.info.agents = a.agent_count();
     r.info.scenario_yaml = a.scenario_yaml();
     r.info.perturb = a.perturb();
+    // The live view first: the recorder hands it the steps it assembles.
+    if (options_.live) options_.live->BeginRun(a.run_id(), *r.scenario);
     recorder_->BeginRun(r.info);
     current_run_ = a.run_id();
     world_.Pin(r.world_prefix);
@@ -213,6 +219,9 @@ void MonitorNode::OnState(const wire::State& s, const std::string& source) {
     Reject(r, *bad, source, "state");
     return;
   }
+  if (options_.live) {
+    options_.live->AddState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s));
+  }
   // A state of a step already recorded (a duplicate, or one given up) is stale.
   if (!recorder_->AddState(s.run_id(), s.step(), dds::FromWire(s), s.compute_time_s(), dds::DecisionFromWire(s))) {
     r.rejects.Count(dds::Reject::kStaleStep);
@@ -258,6 +267,7 @@ void MonitorNode::HandleEvents() {
     }
     const core::Event ev = dds::FromWire(e);
     recorder_->AddEvent(e.run_id(), ev);
+    if (options_.live) options_.live->AddEvent(e.run_id(), ev);
     if (ev.type == core::EventType::kLost) log().warn("run {:016x}: agent {} lost", e.run_id(), ev.agent_a);
   });
 }

@@ -23,6 +23,7 @@
 #include "dds/node.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
+#include "monitor/live_feed.hpp"
 #include "monitor/recorder.hpp"
 #include "monitor/step_observer.hpp"
 
@@ -33,6 +34,7 @@ struct MonitorOptions {
   std::string record_path;       // the SQLite run record (created or appended to)
   double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
   double start_timeout_s = 12.0; // the same before the run's first tick (the world's start phase)
+  LiveFeed* live = nullptr;  // the live view (--live PORT), if any: fed every sample, event and complete step
 };
 
 class MonitorNode {
@@ -73,9 +75,18 @@ class MonitorNode {
   void ServiceRuns();
   spdlog::logger& log() { return node_.log(); }
 
+  // Hands the recorder's assembled steps to the live view (options.live).
+  struct LiveSteps : StepObserver {
+    LiveFeed* feed = nullptr;
+    void OnStep(std::uint64_t run_id, const core::StepAssembler::Step& step) override {
+      feed->StepComplete(run_id, step.record.step);
+    }
+  };
+
   MonitorOptions options_;
   dds::Node node_;
   std::unique_ptr<Recorder> recorder_;
+  LiveSteps live_steps_;
   dds::WorldWatchdog world_;
   std::unique_ptr<dds::AssignReader> assign_reader_;
   std::unique_ptr<dds::TickReader> tick_reader_;

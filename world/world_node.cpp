@@ -4,6 +4,7 @@
 
 #include "core/hex.hpp"
 #include "core/simulator.hpp"
+#include "core/world_report.hpp"
 #include "dds/conversions.hpp"
 #include "dds/guid.hpp"
 #include "dds/profiles.hpp"
@@ -72,8 +73,9 @@ bool WorldNode::WaitForPeers(std::vector<Peer>& agents) {
                   stop().requested() ? "interrupted" : "join timeout after " + std::to_string(options_.join_timeout_s) + " s",
                   agents.size(), options_.agents, admission_.Count(wire::ROLE_AGENT), monitors.size(),
                   options_.monitors);
-      std::printf("join-failed agents=%zu/%u monitors=%zu/%u\n", agents.size(), options_.agents, monitors.size(),
-                  options_.monitors);
+      std::printf("%s\n", core::FormatReport(core::WorldJoinFailedReport{agents.size(), options_.agents, monitors.size(),
+                                                                          options_.monitors})
+                                .c_str());
       std::fflush(stdout);
       return false;
     }
@@ -99,7 +101,8 @@ int WorldNode::Run() {
 }
 
 void WorldNode::PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s,
-                            const std::vector<std::uint32_t>& active, wire::TickCommand command) {
+                            const std::vector<std::uint32_t>& active, wire::TickCommand command,
+                            const std::vector<core::SensedAgent>& sensed) {
   wire::Tick t;
   t.run_id(run_id);
   t.step(k);
@@ -107,6 +110,7 @@ void WorldNode::PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s
   t.step_count(scenario_.StepCount());
   t.active(active);
   t.command(command);
+  t.sensed(dds::ToWire(sensed));
   tick_writer_->Write(t);
 }
 
@@ -152,7 +156,8 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
     });
     if (remaining == 0) break;
     if (stop().requested()) return false;
-    // A participant that left, or whose writer lost liveliness, will not answer.
+    // A participant that left (clean exit, or its 5 s lease expired after a
+    // SIGKILL) will not answer.
     bool gone = false;
     for (std::uint32_t id : expect) {
       if (have[id]) continue;
@@ -180,8 +185,7 @@ void WorldNode::Progress(std::uint64_t k, bool force) {
   const auto now = Clock::now();
   if (!force && now - last_progress_ < std::chrono::milliseconds(100)) return;
   last_progress_ = now;
-  std::printf("progress %llu %llu\n", static_cast<unsigned long long>(k),
-              static_cast<unsigned long long>(scenario_.StepCount()));
+  std::printf("%s\n", core::FormatReport(core::WorldProgressReport{k, scenario_.StepCount()}).c_str());
   std::fflush(stdout);
 }
 
