@@ -11,6 +11,7 @@
 #include "record/foxglove_scene.hpp"
 #include "record/mcap_writer.hpp"
 #include "record/record_reader.hpp"
+#include "record/run_files.hpp"
 
 namespace uavsim::cli {
 namespace {
@@ -19,8 +20,25 @@ struct Options {
   std::string record;
   std::string csv_dir;
   std::string mcap_path;
+  std::string run_files_dir;
   std::optional<std::int64_t> run_id;
 };
+
+// Every run's per-run files (record/run_files.hpp) under opt.run_files_dir.
+int ExportRunFiles(const record::RecordReader& reader, const Options& opt) {
+  try {
+    const std::vector<record::RunRow> runs = reader.Runs();
+    for (const record::RunRow& run : runs) {
+      record::WriteRunFiles(reader, run.run_id, opt.run_files_dir + "/" + record::RunFilesName(run));
+    }
+    std::cout << "exported the files of " << runs.size() << " runs of " << opt.record << " to " << opt.run_files_dir
+              << "/\n";
+  } catch (const std::exception& e) {
+    std::cerr << "uavsim: error: export: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
 
 int ExportCsv(const record::RecordReader& reader, const Options& opt) {
   try {
@@ -156,6 +174,7 @@ int Run(const Options& opt) {
   int rc = 0;
   if (!opt.csv_dir.empty()) rc = ExportCsv(*reader, opt);
   if (rc == 0 && !opt.mcap_path.empty()) rc = ExportMcap(*reader, opt);
+  if (rc == 0 && !opt.run_files_dir.empty()) rc = ExportRunFiles(*reader, opt);
   return rc;
 }
 
@@ -163,14 +182,19 @@ int Run(const Options& opt) {
 
 std::function<int()> AddExportCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("export", "Export a run record as CSV tables or one run as an MCAP file");
+  CLI::App* cmd = app.add_subcommand("export", "Export a run record as CSV tables, each run's files, or one run as an MCAP file");
   cmd->add_option("record", opt->record, "Run record (SQLite .db)")->required();
   auto* csv = cmd->add_option("--csv", opt->csv_dir, "Directory for <table>.csv (created if needed)");
   auto* mcap = cmd->add_option("--mcap", opt->mcap_path,
                                "Write one run as an indexed MCAP file for Foxglove / Lichtblick");
   cmd->add_option("--run", opt->run_id, "Run id to export with --mcap (needed if the record holds several)");
-  cmd->callback([csv, mcap]() {
-    if (csv->count() == 0 && mcap->count() == 0) throw CLI::RequiredError("--csv or --mcap");
+  auto* files = cmd->add_option("--run-files", opt->run_files_dir,
+                                "Directory for run-<id>/{scenario.yaml,separations.csv,events.csv,summary.json} "
+                                "of every run (created if needed)");
+  cmd->callback([csv, mcap, files]() {
+    if (csv->count() == 0 && mcap->count() == 0 && files->count() == 0) {
+      throw CLI::RequiredError("--csv, --mcap or --run-files");
+    }
   });
   return [cmd, opt]() { return *cmd ? Run(*opt) : -1; };
 }

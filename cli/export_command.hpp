@@ -1,5 +1,6 @@
 // `uavsim export RECORD --csv DIR`: writes every table of a run record as
 // DIR/<table>.csv (header row, RFC 4180 quoting, NULL as an empty field).
+// `uavsim export RECORD --run-files DIR`: each run's files (record/run_files.hpp).
 // `uavsim export RECORD --mcap FILE.mcap [--run ID]`: writes one run as an
 // indexed MCAP file of Foxglove messages (record/foxglove_scene.hpp: 3-D
 // scene, transforms, event log, one JSON channel per agent), log time =

@@ -15,6 +15,7 @@
 #include "cli/shm_cleanup.hpp"
 #include "core/world_report.hpp"
 #include "loader/scenario_loader.hpp"
+#include "record/run_files.hpp"
 
 namespace uavsim::cli {
 
@@ -245,7 +246,21 @@ int RunDistributed(const RunDistributedArgs& args) {
     const core::WorldOutcomeReport& o = outcomes.back();
     std::printf("%s", core::FormatRunSummary(o).c_str());
     if (args.record_path.empty()) {
-      std::printf("record: %s/run-%s/summary.json\n", args.out_dir.c_str(), core::Hex16(o.run_id).c_str());
+      // The monitor wrote OUT/record.db; the per-run files come from it.
+      const std::string db = args.out_dir + "/record.db";
+      try {
+        const record::RecordReader reader(db);
+        for (const core::WorldOutcomeReport& each : outcomes) {
+          const std::string source_id = core::Hex16(each.run_id);
+          const auto run = reader.FindBySourceRunId(source_id);
+          if (!run) throw record::RecordError(db + ": run " + source_id + " is not in the record");
+          record::WriteRunFiles(reader, *run, args.out_dir + "/" + record::RunFilesName(reader.Run(*run)));
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "uavsim: error: %s\n", e.what());
+        if (rc == 0) rc = 1;
+      }
+      std::printf("record: %s, %s/run-%s/summary.json\n", db.c_str(), args.out_dir.c_str(), core::Hex16(o.run_id).c_str());
     } else {
       std::printf("record: %s\n", args.record_path.c_str());
     }

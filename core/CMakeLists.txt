@@ -17,7 +17,7 @@ add_library(uavsim_core
   run_tracker.cpp
   simulator.cpp
   statistics.cpp
-  separation_assembler.cpp
+  step_assembler.cpp
   sensed_snapshot.cpp
   loss_deadline.cpp
   hex.cpp

@@ -26,7 +26,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/hex.hpp"
+#include "core/hex.hpp"  // Hex16, the one 16-hex-digit formatter
 #include "core/run_tracker.hpp"
 
 namespace uavsim::core {
@@ -93,5 +93,6 @@ std::optional<std::string> UnquoteReportValue(const std::string& text);
 //   state hash: c1dd80d1589bfae7
 //   wall time: 0.156 s (899.6 steps/s)
 std::string FormatRunSummary(const WorldOutcomeReport& r);
+
 
 }  // namespace uavsim::core

@@ -1,8 +1,7 @@
-# The monitor: a library (the node and its recorders, unit-testable) and the thin uavsim-monitor.
+# The monitor: a library (the node and the recording pipeline, unit-testable) and the thin uavsim-monitor.
 add_library(uavsim_monitor STATIC
   monitor_node.cpp
-  file_recorder.cpp
-  db_recorder.cpp
+  recorder.cpp
   live_feed.cpp
   live_server.cpp
 )

@@ -4,23 +4,22 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "dds/node.hpp"
-#include "monitor/db_recorder.hpp"
-#include "monitor/file_recorder.hpp"
 #include "monitor/live_feed.hpp"
 #include "monitor/live_server.hpp"
 #include "monitor/monitor_node.hpp"
 
 int main(int argc, char** argv) {
   uavsim::monitor::MonitorOptions options;
-  CLI::App app{"uavsim-monitor: records every run of a DDS domain"};
+  CLI::App app{"uavsim-monitor: records every run of a DDS domain into an SQLite run record"};
   uavsim::dds::AddNodeOptions(app, options.node);
-  app.add_option("--out", options.out_dir, "directory of the run records");
-  app.add_option("--record", options.record_path,
-                 "write the runs into this SQLite run record (created or appended to) instead of files under --out");
+  std::string out_dir = "out";
+  app.add_option("--out", out_dir, "directory of the run record <DIR>/record.db (when --record is not given)");
+  app.add_option("--record", options.record_path, "the SQLite run record to write (created or appended to)");
   app.add_option("--world-timeout-s", options.world_timeout_s, "in a run, exit when no tick came for this long")
       ->check(CLI::PositiveNumber);
   std::optional<std::uint16_t> live_port;
@@ -29,11 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--live-address", live.address, "listen address of the live view")->capture_default_str();
   app.add_option("--web-dir", live.web_dir, "directory of the live page (default: the source tree's web/)");
   return uavsim::dds::RunNodeMain("uavsim-monitor", app, argc, argv, [&] {
-    std::unique_ptr<uavsim::monitor::RunRecorder> recorder;
     if (options.record_path.empty()) {
-      recorder = std::make_unique<uavsim::monitor::FileRecorder>(options.out_dir);
-    } else {
-      recorder = std::make_unique<uavsim::monitor::DbRecorder>(options.record_path);
+      std::filesystem::create_directories(out_dir);
+      options.record_path = (std::filesystem::path(out_dir) / "record.db").string();
     }
     std::unique_ptr<uavsim::monitor::LiveServer> server;
     std::unique_ptr<uavsim::monitor::LiveFeed> feed;
@@ -53,7 +50,7 @@ int main(int argc, char** argv) {
                      "the page will not load\n", live.web_dir.c_str());
       }
     }
-    uavsim::monitor::MonitorNode node(options, std::move(recorder));
+    uavsim::monitor::MonitorNode node(options);
     const int rc = node.Run();
     if (server) {
       const uavsim::monitor::LiveStats st = server->stats();

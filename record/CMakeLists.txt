@@ -7,6 +7,7 @@ add_library(uavsim_record STATIC
   record_writer.cpp
   record_reader.cpp
   record_csv.cpp
+  run_files.cpp
   record_decisions.cpp
   mcap_writer.cpp
   foxglove_schemas.cpp
