@@ -37,6 +37,7 @@ struct Options {
   bool in_process = false;
   unsigned jobs = 0;
   std::string markdown;
+  std::string runs_csv;
   bool no_perturb = false;
   std::string record;  // the runs go into this run record
 #ifdef UAVSIM_WITH_DDS
@@ -232,8 +233,8 @@ int Run(const Options& opt) {
     return 2;
   }
   for (const std::string& m : modes) {
-    if (!core::PresetConfig(m)) {
-      std::cerr << "uavsim montecarlo: --modes: unknown mode '" << m << "' (known: off, point, interval-paper, interval)\n";
+    if (m != "scenario" && !core::PresetConfig(m)) {
+      std::cerr << "uavsim montecarlo: --modes: unknown mode '" << m << "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, scenario)\n";
       return 2;
     }
   }
@@ -254,8 +255,10 @@ int Run(const Options& opt) {
   for (const core::Scenario& s : scenarios) {
     for (const std::string& m : modes) {
       core::Scenario c = s;
-      c.algorithm = *core::PresetConfig(m);
-      c.algorithm.sensor = s.algorithm.sensor;  // the scenario's sensors, the mode's algorithm
+      if (m != "scenario") {  // "scenario": the algorithm as the file sets it
+        c.algorithm = *core::PresetConfig(m);
+        c.algorithm.sensor = s.algorithm.sensor;  // the scenario's sensors, the mode's algorithm
+      }
       cells.push_back(c);
       rows.push_back({s.name, m, static_cast<std::uint32_t>(s.agents.size()), {}});
     }
@@ -326,6 +329,25 @@ int PrintTable(const Options& opt, std::vector<TableRow>& rows,
     }
     std::rename(tmp.c_str(), opt.markdown.c_str());  // nothing half-written
   }
+  if (!opt.runs_csv.empty()) {
+    // One line per run: what the pictures of docs/RESULTS.md are drawn from.
+    const std::string tmp = opt.runs_csv + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << "scenario,mode,seed,collisions,waypoints_reached,waypoints_total,min_clearance_m\n";
+      for (std::size_t c = 0; c < rows.size(); ++c) {
+        for (const core::RunSummary& r : results[c]) {
+          f << rows[c].scenario << ',' << rows[c].mode << ',' << r.seed << ',' << r.collisions << ','
+            << r.waypoints_reached << ',' << r.waypoints_total << ',' << r.min_clearance_m << '\n';
+        }
+      }
+      if (!f) {
+        std::cerr << "uavsim montecarlo: cannot write " << opt.runs_csv << "\n";
+        return 1;
+      }
+    }
+    std::rename(tmp.c_str(), opt.runs_csv.c_str());
+  }
   return 0;
 }
 
@@ -342,13 +364,13 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "Seed of the first run (run i uses seed + i)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--modes", opt->modes, "Comma-separated: off, point, interval-paper, interval")
+  cmd->add_option("--modes", opt->modes, "Comma-separated presets: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval; or scenario (the file's own algorithm)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
             const std::vector<std::string> modes = SplitModes(value);
             if (modes.empty()) return "--modes is empty";
             for (const std::string& m : modes) {
-              if (!core::PresetConfig(m)) return "unknown mode '" + m + "' (known: off, point, interval-paper, interval)";
+              if (m != "scenario" && !core::PresetConfig(m)) return "unknown mode '" + m + "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, scenario)";
             }
             return "";
           },
@@ -358,6 +380,7 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
                 "Run in this process on all cores (default: distributed, an agent process per agent)");
   cmd->add_option("--jobs", opt->jobs, "Threads (default: all cores; at most 256)")->check(CLI::Range(0u, 256u));
   cmd->add_option("--markdown", opt->markdown, "Also write the table to this Markdown file");
+  cmd->add_option("--runs-csv", opt->runs_csv, "Also write one CSV line per run (seed, collisions, way-points, min clearance)");
   cmd->add_flag("--no-perturb", opt->no_perturb, "Do not perturb the initial states (noise only)");
   cmd->add_option("--record", opt->record, "Write every run into this SQLite run record (created or appended to)");
 #ifdef UAVSIM_WITH_DDS

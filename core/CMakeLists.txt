@@ -10,6 +10,8 @@ add_library(uavsim_core
   velocity_estimator.cpp
   avoidance.cpp
   resolution.cpp
+  free_heading.cpp
+  orca.cpp
   guidance.cpp
   control.cpp
   dynamics.cpp

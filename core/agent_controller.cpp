@@ -1,18 +1,28 @@
 #include "core/agent_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "core/avoidance.hpp"
 #include "core/control.hpp"
 #include "core/dynamics.hpp"
+#include "core/free_heading.hpp"
 #include "core/guidance.hpp"
+#include "core/orca.hpp"
 #include "core/resolution.hpp"
 #include "core/sensing.hpp"
 
 namespace uavsim::core {
 namespace {
+
+// Euclidean norm of a box's half-widths: the radius of a sphere around its
+// midpoint that holds the box.
+double BoxRadius(const IVec3& b) {
+  return std::sqrt(b.x.Radius() * b.x.Radius() + b.y.Radius() * b.y.Radius() + b.z.Radius() * b.z.Radius());
+}
 
 // Distance from point p to the segment a -> b.
 double SegmentPointDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& p) {
@@ -32,7 +42,10 @@ AgentController::AgentController(std::uint32_t id, AgentSpec spec, AlgorithmConf
       algorithm_(algorithm),
       dt_s_(dt_s),
       waypoint_tolerance_m_(waypoint_tolerance_m),
-      rng_(Rng::ForStream(seed, id)) {
+      rng_(Rng::ForStream(seed, id)),
+      grid_(algorithm.avoidance.resolution == MultiObstacleResolution::kFreeHeading
+                ? MakeCandidateGrid(algorithm.avoidance)
+                : std::vector<CandidateOffset>{}) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("AgentController: dt_s must be > 0");
   if (spec_.waypoints_enu_m.empty()) throw std::invalid_argument("AgentController: agent has no way-points");
 }
@@ -63,7 +76,20 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
 
   std::vector<AvoidanceSet> sets;
   std::set<std::uint32_t> seen;
-  const bool avoid = algorithm_.avoidance.mode != AvoidanceMode::kOff;
+  const AvoidanceConfig& ac = algorithm_.avoidance;
+  const bool orca = ac.mode == AvoidanceMode::kOrca;
+  const bool free_heading = !orca && ac.resolution == MultiObstacleResolution::kFreeHeading;
+  const bool point = ac.mode == AvoidanceMode::kPoint;
+  const bool avoid = ac.mode != AvoidanceMode::kOff;
+  std::vector<ConeObstacle> cones;
+  std::vector<OrcaPlane> planes;
+  std::vector<std::size_t> cone_index;  // decision index of each cone / plane
+  const Eigen::Vector3d va_mid = me.velocity_enu_mps.Mid();
+  // The free-heading cones use the agent's velocity as it steers by it (its
+  // speed along its flight direction): the obstacle's absolute velocity is
+  // that plus [c], so only [c] widens it.
+  const Eigen::Vector3d va_flight =
+      spec_.speed_mps * FlightDirection(own.attitude_rad.y(), own.attitude_rad.z());
   for (const Observed* o : order) {
     if (!o->state.IsActive()) continue;
     const double range = (o->state.position_enu_m - own.position_enu_m).norm();
@@ -77,7 +103,13 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     ObstacleDecision d;
     d.obstacle_id = o->state.id;
     d.tracked = c.has_value();
-    if (c && avoid) {
+    if (c && orca) {
+      // ORCA on the midpoints: p_B - p_A = S, v_A - v_B = -c.
+      const double rb = m.radius_m.IsEmpty() ? o->radius_m : m.radius_m.Mid();
+      planes.push_back(OrcaHalfSpace(m.relative_position_m.Mid(), -c->Mid(), va_mid,
+                                     spec_.radius_m + ac.safety_factor * rb, ac.orca_horizon_s, dt_s_));
+      cone_index.push_back(out.decision.obstacles.size());
+    } else if (c && avoid) {
       const AvoidanceResult r =
           EvaluateObstacle({m.relative_position_m, *c, m.radius_m}, {me.velocity_enu_mps, spec_.radius_m},
                            algorithm_.avoidance);
@@ -86,7 +118,25 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
       d.head_on = r.head_on;
       d.tau_s = r.tau_s;
       d.r_res_m = r.r_res_m;
-      if (r.conflict) {
+      if (free_heading) {
+        const IVec3 vb = IVec3(va_flight) + *c;
+        if (vb.IsBounded() && m.relative_position_m.IsBounded() && !r.r_safe_m.IsEmpty()) {
+          ConeObstacle k;
+          k.position_m = m.relative_position_m.Mid();
+          k.velocity_mps = vb.Mid();
+          k.safe_radius_m = point ? r.r_safe_m.Mid() : r.r_safe_m.hi();
+          if (ac.responsibility == Responsibility::kReciprocal) {
+            const double nb = k.velocity_mps.norm(), na = va_flight.norm();
+            k.share = na + nb > 0.0 ? std::clamp(nb / (na + nb), 0.05, 1.0) : 1.0;
+          }
+          if (!point) {
+            k.position_radius_m = BoxRadius(m.relative_position_m);
+            k.velocity_radius_mps = BoxRadius(*c);
+          }
+          cones.push_back(k);
+          cone_index.push_back(out.decision.obstacles.size());
+        }
+      } else if (r.conflict) {
         const Interval inv = Interval(1.0) / Norm(m.relative_position_m);
         sets.push_back({out.decision.obstacles.size(), inv.IsEmpty() ? 0.0 : inv.Mid(), r.avoidance_m});
       }
@@ -101,20 +151,63 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
   Eigen::Vector2d e;  // (pitch, yaw) errors
   const double pitch = own.attitude_rad.y();
   const double yaw = own.attitude_rad.z();
-  if (const auto res = Resolve(sets, yaw, pitch, algorithm_.avoidance)) {
+  const Eigen::Vector3d to_target = spec_.waypoints_enu_m[own.waypoint_index] - me.position_enu_m.Mid();
+  const Eigen::Vector3d flight = FlightDirection(pitch, yaw);
+  const auto steer_to = [&](double yaw_cmd, double path_angle_cmd) {
+    e = Eigen::Vector2d(path_angle_cmd - pitch, WrapAngle(yaw_cmd - yaw));
+    out.decision.avoiding = true;
+  };
+  const double pref_yaw = std::atan2(to_target.y(), to_target.x());
+  const double pref_el = std::atan2(to_target.z(), Eigen::Vector2d(to_target.x(), to_target.y()).norm());
+  if (orca && !planes.empty()) {
+    const Eigen::Vector3d pref = spec_.speed_mps * FlightDirection(pref_el, pref_yaw);
+    const OrcaSolution sol = SolveOrca(planes, pref, spec_.speed_mps);
+    bool binding = false;
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      if ((pref - planes[i].point).dot(planes[i].normal) < 0.0) {
+        out.decision.obstacles[cone_index[i]].conflict = true;
+        out.decision.obstacles[cone_index[i]].used = true;
+        binding = true;
+      }
+    }
+    if (binding && sol.velocity_mps.norm() > 1e-6) {
+      // The new velocity is the guidance target (constant speed: its direction).
+      const Eigen::Vector3d& v = sol.velocity_mps;
+      const double el = std::clamp(std::atan2(v.z(), Eigen::Vector2d(v.x(), v.y()).norm()),
+                                   -ac.max_elevation_rad, ac.max_elevation_rad);
+      steer_to(std::atan2(v.y(), v.x()), el);
+    }
+  } else if (free_heading && !cones.empty()) {
+    const FreeHeadingResult fh =
+        ChooseFreeHeading(cones, grid_, va_flight, spec_.speed_mps, pref_yaw, pref_el, ac,
+                          {algorithm_.control.max_yaw_accel_radps2, algorithm_.control.max_pitch_accel_radps2});
+    if (!fh.preferred_free) {
+      steer_to(fh.yaw_rad, fh.path_angle_rad);
+      for (std::size_t i : fh.blocking) out.decision.obstacles[cone_index[i]].used = true;
+    }
+  } else if (const auto res = Resolve(sets, yaw, pitch, algorithm_.avoidance)) {
     e = Eigen::Vector2d(res->elevation_change_rad, res->heading_change_rad);
     out.decision.avoiding = true;
     for (std::size_t idx : res->used) out.decision.obstacles[idx].used = true;
-  } else {
-    const Eigen::Vector3d to_target = spec_.waypoints_enu_m[own.waypoint_index] - me.position_enu_m.Mid();
-    const GuidanceError g = WaypointError(to_target, FlightDirection(pitch, yaw));
+  }
+  std::optional<double> capture_rate;
+  if (!out.decision.avoiding) {
+    const GuidanceError g = WaypointError(to_target, flight);
     e = Eigen::Vector2d(g.elevation_rad, g.heading_rad);
+    if (algorithm_.control.capture == WaypointCapture::kTurnCircle) {
+      capture_rate = CaptureYawRate(to_target, flight, algorithm_.control);
+    }
   }
   if (!has_prev_error_) {
     prev_error_ = e;  // no derivative kick on the first step
     has_prev_error_ = true;
   }
-  const Eigen::Vector3d accel = PdCommand(e, prev_error_, algorithm_.control);
+  Eigen::Vector3d accel = PdCommand(e, prev_error_, algorithm_.control);
+  if (capture_rate) {
+    const ControlConfig& k = algorithm_.control;
+    accel.z() = std::clamp(k.capture_rate_gain_per_s * (*capture_rate - own.rates_radps.z()),
+                           -k.max_yaw_accel_radps2, k.max_yaw_accel_radps2);
+  }
   prev_error_ = e;
   out.decision.heading_error_rad = e.y();
   out.decision.elevation_error_rad = e.x();

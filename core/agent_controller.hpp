@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/free_heading.hpp"
 #include "core/interval.hpp"
 #include "core/ivec3.hpp"
 #include "core/rng.hpp"
@@ -75,6 +76,7 @@ class AgentController {
   double dt_s_;
   double waypoint_tolerance_m_;
   Rng rng_;
+  std::vector<CandidateOffset> grid_;  // free-heading candidates, built once
   std::map<std::uint32_t, VelocityEstimator> tracks_;
   bool has_prev_error_ = false;
   Eigen::Vector2d prev_error_ = Eigen::Vector2d::Zero();  // pitch, yaw

@@ -2,7 +2,7 @@
 
 namespace uavsim::core {
 
-std::vector<std::string> PresetNames() { return {"off", "point", "interval-paper", "interval"}; }
+std::vector<std::string> PresetNames() { return {"off", "point", "orca", "interval-paper", "interval-greedy", "interval-free-heading", "interval"}; }
 
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
   AlgorithmConfig c;  // the project defaults are the "interval" preset
@@ -15,7 +15,25 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
     c.avoidance.mode = AvoidanceMode::kPoint;
     return c;
   }
+  if (name == "orca") {
+    c.avoidance.mode = AvoidanceMode::kOrca;
+    return c;
+  }
+  if (name == "interval-greedy") {
+    // Algorithm 1's greedy intersection and the paper's PD way-point
+    // guidance everywhere, by name (the defaults before issue 12).
+    c.avoidance.resolution = MultiObstacleResolution::kGreedyIntersection;
+    c.control.capture = WaypointCapture::kPd;
+    return c;
+  }
+  if (name == "interval-free-heading") {
+    c.avoidance.resolution = MultiObstacleResolution::kFreeHeading;
+    c.control.capture = WaypointCapture::kTurnCircle;
+    return c;
+  }
   if (name == "interval-paper") {
+    c.avoidance.resolution = MultiObstacleResolution::kGreedyIntersection;
+    c.control.capture = WaypointCapture::kPd;
     // The paper's literal choices: two-sample difference, sup tau trigger,
     // vector-space intersection that stops at the first empty one, Eq. 10 in
     // interval arithmetic, OpenMAS's safety factor 1.2, no symmetry breaking.
@@ -38,6 +56,7 @@ const char* ToString(AvoidanceMode m) {
     case AvoidanceMode::kOff: return "off";
     case AvoidanceMode::kPoint: return "point";
     case AvoidanceMode::kInterval: return "interval";
+    case AvoidanceMode::kOrca: return "orca";
   }
   return "?";
 }
@@ -58,5 +77,12 @@ const char* ToString(EmptyIntersectionPolicy p) {
 const char* ToString(CorrectionForm c) {
   return c == CorrectionForm::kLiteral ? "literal" : "conservative";
 }
+
+const char* ToString(MultiObstacleResolution r) {
+  return r == MultiObstacleResolution::kGreedyIntersection ? "greedy-intersection" : "free-heading";
+}
+const char* ToString(Responsibility r) { return r == Responsibility::kFull ? "full" : "reciprocal"; }
+const char* ToString(TurnModel t) { return t == TurnModel::kInstant ? "instant" : "accel-limited"; }
+const char* ToString(WaypointCapture w) { return w == WaypointCapture::kPd ? "pd" : "turn-circle"; }
 
 }  // namespace uavsim::core

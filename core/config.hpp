@@ -38,6 +38,33 @@ enum class AvoidanceMode {
   kOff,       // fly to way-points, ignore obstacles
   kPoint,     // the same geometry on the midpoints (no intervals)
   kInterval,  // interval vector sharing
+  kOrca,      // 3-D ORCA (van den Berg et al., ISRR 2011) on the midpoints
+};
+
+// How the conflicts of several obstacles combine into one command (§5).
+enum class MultiObstacleResolution {
+  kGreedyIntersection,  // Algorithm 1: intersect the [U_i] greedily (paper)
+  kFreeHeading,         // core/free_heading.hpp: the free directions left by
+                        // the union of the interval conflict cones, by [tau]
+};
+// Who changes velocity to resolve a conflict (free-heading resolution).
+enum class Responsibility {
+  kFull,        // the agent assumes the obstacle keeps its velocity
+  kReciprocal,  // each takes its Eq. 10 share (|v_b| / (|v_a| + |v_b|))
+};
+// How the free-heading resolution predicts a change of direction.
+enum class TurnModel {
+  kInstant,       // the candidate velocity from now on
+  kAccelLimited,  // the current velocity for the time a rest-to-rest turn at
+                  // the angular acceleration limit takes to reach half the
+                  // change, sqrt(angle / accel), then the candidate
+};
+// Way-point guidance near the way-point (ALGORITHM.md §6).
+enum class WaypointCapture {
+  kPd,          // Eq. 17 on the heading error everywhere (paper)
+  kTurnCircle,  // inside the capture radius: track the yaw rate of the arc
+                // through the way-point, flying straight while the way-point
+                // is inside the reachable turn circle (core/guidance.hpp)
 };
 
 enum class ThreatTrigger { kSup, kMid, kInf };               // tau >= 0 tested on
@@ -62,6 +89,17 @@ struct AvoidanceConfig {
   // Obstacles whose closest approach is further ahead than this are ignored
   // (tau is unbounded when the relative velocity box contains zero).
   double tau_horizon_s = 30.0;
+
+  MultiObstacleResolution resolution = MultiObstacleResolution::kGreedyIntersection;
+  // Free-heading resolution (core/free_heading.hpp).
+  Responsibility responsibility = Responsibility::kReciprocal;
+  double cone_horizon_s = 10.0;        // conflicts further ahead are free
+  double heading_step_rad = 0.0872664625997164788;  // candidate grid (5 deg)
+  double elevation_step_rad = 0.174532925199432958;  // candidate grid (10 deg)
+  double max_elevation_rad = 0.523598775598298873;   // |candidate path angle| (30 deg)
+  TurnModel turn_model = TurnModel::kAccelLimited;
+  // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
+  double orca_horizon_s = 10.0;
 };
 
 // Eq. 17 and Table I (OpenMAS numbers).
@@ -73,6 +111,13 @@ struct ControlConfig {
   double max_yaw_accel_radps2 = 0.2;
   double max_rate_radps = 1.0471975511965976;  // pi/3
   double max_pitch_rad = 1.0471975511965976;   // |pitch| limit (pi/3)
+  WaypointCapture capture = WaypointCapture::kPd;
+  // Turn-circle capture applies within this many minimum turn radii of the
+  // way-point, tracks at most this fraction of the rate limit, and converges
+  // on the commanded yaw rate with this gain (rad/s^2 per rad/s).
+  double capture_radius_turns = 4.0;
+  double capture_rate_fraction = 0.6;
+  double capture_rate_gain_per_s = 2.0;
 };
 
 struct AlgorithmConfig {
@@ -82,7 +127,11 @@ struct AlgorithmConfig {
   ControlConfig control;
 };
 
-// Names of the presets: "off", "point", "interval-paper", "interval".
+// Names of the presets: "off", "point", "orca", "interval-paper",
+// "interval-greedy" (greedy intersection and PD guidance by name: today the
+// same as "interval"), "interval-free-heading" (free-heading resolution and
+// turn-circle capture, issue 12; not the default: it measured worse in
+// dense rings, docs/RESULTS.md), "interval" (the project defaults).
 std::vector<std::string> PresetNames();
 // The preset's configuration, or nullopt for an unknown name.
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name);
@@ -93,5 +142,9 @@ const char* ToString(ThreatTrigger t);
 const char* ToString(IntersectionSpace s);
 const char* ToString(EmptyIntersectionPolicy p);
 const char* ToString(CorrectionForm c);
+const char* ToString(MultiObstacleResolution r);
+const char* ToString(Responsibility r);
+const char* ToString(WaypointCapture w);
+const char* ToString(TurnModel t);
 
 }  // namespace uavsim::core

@@ -52,7 +52,8 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
   using core::IntersectionSpace;
   using core::ThreatTrigger;
   static const std::vector<Key<S>> keys = {
-      Choice("mode", &S::mode, {AvoidanceMode::kOff, AvoidanceMode::kPoint, AvoidanceMode::kInterval}),
+      Choice("mode", &S::mode,
+             {AvoidanceMode::kOff, AvoidanceMode::kPoint, AvoidanceMode::kInterval, AvoidanceMode::kOrca}),
       Choice("trigger", &S::trigger, {ThreatTrigger::kSup, ThreatTrigger::kMid, ThreatTrigger::kInf}),
       Real("safety_factor", &S::safety_factor, Range::kNonNegative),
       Choice("intersection_space", &S::intersection_space, {IntersectionSpace::kVector, IntersectionSpace::kAngle}),
@@ -60,6 +61,15 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Choice("correction", &S::correction, {CorrectionForm::kLiteral, CorrectionForm::kConservative}),
       Real("head_on_fraction", &S::head_on_fraction, Range::kNonNegative),
       Real("tau_horizon_s", &S::tau_horizon_s, Range::kPositive),
+      Choice("resolution", &S::resolution,
+             {core::MultiObstacleResolution::kGreedyIntersection, core::MultiObstacleResolution::kFreeHeading}),
+      Choice("responsibility", &S::responsibility, {core::Responsibility::kFull, core::Responsibility::kReciprocal}),
+      Real("cone_horizon_s", &S::cone_horizon_s, Range::kPositive),
+      Real("heading_step_rad", &S::heading_step_rad, Range::kPositive),
+      Real("elevation_step_rad", &S::elevation_step_rad, Range::kPositive),
+      Real("max_elevation_rad", &S::max_elevation_rad, Range::kNonNegative),
+      Choice("turn_model", &S::turn_model, {core::TurnModel::kInstant, core::TurnModel::kAccelLimited}),
+      Real("orca_horizon_s", &S::orca_horizon_s, Range::kPositive),
   };
   return keys;
 }
@@ -74,6 +84,10 @@ const std::vector<Key<core::ControlConfig>>& ControlKeys() {
       Real("max_yaw_accel_radps2", &S::max_yaw_accel_radps2, Range::kPositive),
       Real("max_rate_radps", &S::max_rate_radps, Range::kPositive),
       Real("max_pitch_rad", &S::max_pitch_rad, Range::kPositive),
+      Choice("capture", &S::capture, {core::WaypointCapture::kPd, core::WaypointCapture::kTurnCircle}),
+      Real("capture_radius_turns", &S::capture_radius_turns, Range::kNonNegative),
+      Real("capture_rate_fraction", &S::capture_rate_fraction, Range::kPositive),
+      Real("capture_rate_gain_per_s", &S::capture_rate_gain_per_s, Range::kPositive),
   };
   return keys;
 }

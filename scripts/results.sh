@@ -8,15 +8,32 @@ BUILD=${1:-build}
 UAVSIM="$BUILD/cli/uavsim"
 [ -x "$UAVSIM" ] || { echo "results.sh: $UAVSIM not found; build first (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
 RUNS=${RUNS:-100}
-MODES=off,point,interval-paper,interval
+# Every scenario with every mode, the same seeds: no avoidance, the point
+# geometry, ORCA, the paper's literal choices, the defaults before issue 12
+# (interval-greedy) and the project defaults (interval).
+MODES=off,point,orca,interval-paper,interval-greedy,interval
+DENSE="ring_16 ring_32 sphere_16 crowd_24"
+PYTHON=${PYTHON:-python3}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 "$UAVSIM" montecarlo --in-process --runs "$RUNS" --seed 1 --modes "$MODES" --markdown "$tmp/paper.md" \
+  --runs-csv "$tmp/paper.csv" \
   config/scenarios/s1_intersection.yaml config/scenarios/s2_head_on.yaml config/scenarios/s3_concentric.yaml >/dev/null
-"$UAVSIM" montecarlo --in-process --runs "$RUNS" --seed 1 --modes off,point,interval --markdown "$tmp/general.md" \
+"$UAVSIM" montecarlo --in-process --runs "$RUNS" --seed 1 --modes "$MODES" --markdown "$tmp/general.md" \
+  --runs-csv "$tmp/general.csv" \
   config/scenarios/ring_4.yaml config/scenarios/ring_8.yaml config/scenarios/ring_16.yaml \
-  config/scenarios/sphere_8.yaml config/scenarios/climb_cross.yaml config/scenarios/overtake.yaml >/dev/null
+  config/scenarios/sphere_8.yaml config/scenarios/climb_cross.yaml config/scenarios/overtake.yaml \
+  config/scenarios/ring_32.yaml config/scenarios/sphere_16.yaml config/scenarios/crowd_24.yaml >/dev/null
+
+# Pictures of the dense scenarios: run 1 of the default preset, and the
+# minimum clearance of every run per mode (matplotlib).
+plots=()
+for s in $DENSE; do
+  "$UAVSIM" run --in-process --perturb --seed 1 --record "$tmp/$s.db" "config/scenarios/$s.yaml" >/dev/null
+  plots+=("$s=$tmp/$s.db")
+done
+"$PYTHON" scripts/plot_results.py "$tmp/general.csv" docs/img "${plots[@]}"
 
 out=docs/RESULTS.md
 {
@@ -33,9 +50,13 @@ Protocol (ALGORITHM.md §9): 100 runs per scenario and mode, run i with seed
 i (the same seeds for every mode, so differences are the algorithm's);
 initial positions perturbed by N(0, 1 m) and velocities by N(0, 1 m/s) per
 axis; Table II sensor noise drawn afresh in every run. Rates carry 95 %
-Wilson intervals. Modes: `off` no avoidance; `point` the same geometry on
-the noisy measurements' midpoints; `interval-paper` the paper's literal
-choices; `interval` the project's defaults (README, "Algorithm choices").
+Wilson intervals. Modes: `off` no avoidance; `point` the default
+geometry on the noisy measurements' midpoints; `orca` 3-D ORCA (van den
+Berg et al., ISRR 2011) on the same midpoints and the same constant-speed,
+rate-limited dynamics; `interval-paper` the paper's literal choices;
+`interval-greedy` the defaults before issue 12 (greedy intersection, the
+paper's PD way-point guidance); `interval` the project's defaults (README,
+"Algorithm choices").
 
 ## The paper's Table V (MATLAB)
 
@@ -52,6 +73,13 @@ TXT
   cat "$tmp/paper.md"
   printf '\n## Generalisation: scenarios the paper did not try\n\n'
   cat "$tmp/general.md"
+  printf '\n## Dense scenarios in pictures\n\n'
+  printf 'Run 1 of the default preset seen from above (dots: starts, crosses: way-points,\n'
+  printf 'red stars: collisions), and the minimum clearance of each of the 100 runs per mode.\n\n'
+  for s in $DENSE; do
+    printf '### %s\n\n![%s, run 1](img/%s_trajectories.png)\n![%s, minimum clearance per run](img/%s_clearance.png)\n\n' \
+      "$s" "$s" "$s" "$s" "$s"
+  done
   printf '\n## Notes\n\n'
   cat docs/results_notes.md
 } > "$out.tmp"

@@ -15,6 +15,13 @@ uavsim_unit_test(core_velocity_estimator_test unit/core/velocity_estimator_test.
 uavsim_unit_test(core_avoidance_test unit/core/avoidance_test.cpp)
 uavsim_unit_test(core_resolution_test unit/core/resolution_test.cpp)
 uavsim_unit_test(core_guidance_control_test unit/core/guidance_control_test.cpp)
+uavsim_unit_test(core_free_heading_test unit/core/free_heading_test.cpp)
+uavsim_unit_test(core_orca_test unit/core/orca_test.cpp)
+uavsim_unit_test(core_capture_test unit/core/capture_test.cpp)
+# Issue 12's targets on ring_16: 100 in-process runs, under 10 s.
+uavsim_unit_test(core_dense_montecarlo_test unit/core/dense_montecarlo_test.cpp)
+target_link_libraries(core_dense_montecarlo_test PRIVATE uavsim_loader Threads::Threads)
+target_compile_definitions(core_dense_montecarlo_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 uavsim_unit_test(core_run_tracker_test unit/core/run_tracker_test.cpp)
 uavsim_unit_test(core_separation_assembler_test unit/core/separation_assembler_test.cpp)
 uavsim_unit_test(core_hex_test unit/core/hex_test.cpp)

@@ -56,8 +56,8 @@ constexpr std::size_t MemberCount() {
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
 static_assert(MemberCount<core::EstimatorConfig>() == 3, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 8, "compare the new AvoidanceConfig member below");
-static_assert(MemberCount<core::ControlConfig>() == 7, "compare the new ControlConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 16, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 
 void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
@@ -78,6 +78,14 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.correction, b.avoidance.correction);
   EXPECT_EQ(a.avoidance.head_on_fraction, b.avoidance.head_on_fraction);
   EXPECT_EQ(a.avoidance.tau_horizon_s, b.avoidance.tau_horizon_s);
+  EXPECT_EQ(a.avoidance.resolution, b.avoidance.resolution);
+  EXPECT_EQ(a.avoidance.responsibility, b.avoidance.responsibility);
+  EXPECT_EQ(a.avoidance.cone_horizon_s, b.avoidance.cone_horizon_s);
+  EXPECT_EQ(a.avoidance.heading_step_rad, b.avoidance.heading_step_rad);
+  EXPECT_EQ(a.avoidance.elevation_step_rad, b.avoidance.elevation_step_rad);
+  EXPECT_EQ(a.avoidance.max_elevation_rad, b.avoidance.max_elevation_rad);
+  EXPECT_EQ(a.avoidance.turn_model, b.avoidance.turn_model);
+  EXPECT_EQ(a.avoidance.orca_horizon_s, b.avoidance.orca_horizon_s);
   EXPECT_EQ(a.control.kp, b.control.kp);
   EXPECT_EQ(a.control.kd, b.control.kd);
   EXPECT_EQ(a.control.max_roll_accel_radps2, b.control.max_roll_accel_radps2);
@@ -85,6 +93,10 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.control.max_yaw_accel_radps2, b.control.max_yaw_accel_radps2);
   EXPECT_EQ(a.control.max_rate_radps, b.control.max_rate_radps);
   EXPECT_EQ(a.control.max_pitch_rad, b.control.max_pitch_rad);
+  EXPECT_EQ(a.control.capture, b.control.capture);
+  EXPECT_EQ(a.control.capture_radius_turns, b.control.capture_radius_turns);
+  EXPECT_EQ(a.control.capture_rate_fraction, b.control.capture_rate_fraction);
+  EXPECT_EQ(a.control.capture_rate_gain_per_s, b.control.capture_rate_gain_per_s);
 }
 
 // Exact (bitwise up to the sign of zero) equality of every field.
@@ -419,8 +431,8 @@ std::vector<BadCase> BadCases() {
       {"NegativeSeed", Header("seed: -1\n"), "t.yaml:2:1: seed: must be an unsigned integer"},
       {"HugeSeed", Header("seed: 18446744073709551616\n"), "t.yaml:2:1: seed: "},
       {"UnknownPreset", Header("algorithm:\n  preset: fancy\n"),
-       "t.yaml:3:3: algorithm.preset: unknown preset, expected one of: off, point, interval-paper, "
-       "interval (got fancy)"},
+       "t.yaml:3:3: algorithm.preset: unknown preset, expected one of: off, point, orca, "
+       "interval-paper, interval-greedy, interval-free-heading, interval (got fancy)"},
       {"AlgorithmNotMapping", Header("algorithm: interval\n"), "t.yaml:2:1: algorithm: must be a mapping"},
       {"NullName", "name:\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must be a string (got null)"},
       {"EmptyName", "name: ''\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must not be empty"},

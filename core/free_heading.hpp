@@ -1,0 +1,84 @@
+// Multi-obstacle resolution by free headings (issue 12; ALGORITHM.md §5,
+// MultiObstacleResolution::kFreeHeading).
+//
+// Each obstacle's interval data become a conflict cone in the agent's
+// velocity space: the constant-speed flight directions whose straight-line
+// prediction loses separation with the obstacle within the cone horizon.
+// The boxes' uncertainty is kept as a growing safe radius,
+//   |S_mid + (v_b,mid - v_eff) t| < R_safe + rho_S + rho_v t,
+// with rho_S and rho_v the radii of the boxes [S] and [v_b] (plus the own
+// velocity box where responsibility is reciprocal), so every member of the
+// boxes is covered. With reciprocal responsibility the agent takes its Eq. 10
+// share of the change: v_eff = v_a + (v - v_a) / share.
+//
+// The command is the candidate direction closest to the preferred one (the
+// way-point) that is free of the union of the cones; ties go to the agent's
+// right (rules of the air), then level flight. If every candidate is blocked
+// the candidate whose first conflict comes latest wins (the obstacles are
+// thereby prioritised by their time to conflict, [tau]).
+// Units: m, s, rad; ENU, agent-centred positions; yaw counter-clockwise.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/config.hpp"
+
+namespace uavsim::core {
+
+struct ConeObstacle {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();   // mid [S]
+  double position_radius_m = 0.0;                         // |rad [S]|
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero(); // mid [v_b], absolute
+  double velocity_radius_mps = 0.0;                       // |rad [v_b]| (+ own part)
+  double safe_radius_m = 0.0;                             // sup r_safe (Eq. 6)
+  double share = 1.0;                                     // responsibility in (0, 1]
+};
+
+// One candidate: offsets from the preferred direction, in preference order.
+struct CandidateOffset {
+  double heading_rad;    // added to the preferred yaw
+  double elevation_rad;  // added to the preferred path angle
+};
+// The candidate grid of `config` in preference order: |heading offset| +
+// |elevation offset| ascending, right before left, level before climbing.
+std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config);
+
+// The first time in [0, horizon] at which `candidate_velocity_mps` loses
+// separation with `o` (0 if already inside and not separating); +infinity if
+// it does not within the horizon.
+double FirstConflictTime(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                         const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
+// The same with a turn lag (TurnModel::kAccelLimited): the agent keeps
+// own_velocity_mps for lag_s, then flies the candidate.
+double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                                const Eigen::Vector3d& candidate_velocity_mps, double lag_s, double horizon_s);
+
+// Limits of the turn model: angular accelerations (rad/s^2).
+struct TurnLimits {
+  double yaw_accel_radps2 = 0.2;
+  double pitch_accel_radps2 = 0.2;
+};
+
+struct FreeHeadingResult {
+  bool preferred_free = true;   // the preferred direction conflicts with none
+  bool blocked = false;         // no candidate is free: the latest first conflict won
+  double yaw_rad = 0.0;         // chosen direction
+  double path_angle_rad = 0.0;
+  double first_conflict_s = std::numeric_limits<double>::infinity();  // of the chosen
+  std::vector<std::size_t> blocking;  // obstacles (indices) in conflict with the preferred
+};
+
+// `preferred_yaw_rad`, `preferred_path_angle_rad`: the way-point direction;
+// `own_velocity_mps`: the agent's current velocity; `speed_mps`: its
+// constant speed.
+FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
+                                    const std::vector<CandidateOffset>& grid,
+                                    const Eigen::Vector3d& own_velocity_mps, double speed_mps,
+                                    double preferred_yaw_rad, double preferred_path_angle_rad,
+                                    const AvoidanceConfig& config, const TurnLimits& limits = {});
+
+}  // namespace uavsim::core

@@ -1,0 +1,218 @@
+// Free-heading resolution (core/free_heading.hpp): the conflict-cone test,
+// overlapping cones, a fully blocked heading set, a head-on inside a ring,
+// the interval inflation and the reciprocal share.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "core/dynamics.hpp"
+#include "core/free_heading.hpp"
+
+namespace uavsim::core {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Eigen::Vector3d kEast(18, 0, 0);
+
+ConeObstacle Obstacle(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double r_safe = 7.5) {
+  ConeObstacle o;
+  o.position_m = p;
+  o.velocity_mps = v;
+  o.safe_radius_m = r_safe;
+  return o;
+}
+
+AvoidanceConfig FullResponsibility() {
+  AvoidanceConfig c;
+  c.responsibility = Responsibility::kFull;
+  c.turn_model = TurnModel::kInstant;  // the brute-force checks below predict straight lines
+  return c;
+}
+
+// Brute force: is velocity v free of every obstacle within the horizon?
+bool Free(const std::vector<ConeObstacle>& obs, const Eigen::Vector3d& v, double horizon) {
+  for (const ConeObstacle& o : obs) {
+    if (FirstConflictTime(o, kEast, v, horizon) < kInf) return false;
+  }
+  return true;
+}
+
+TEST(FirstConflictTime, HeadOnEntersTheSafeSphereAtTheClosingTime) {
+  const ConeObstacle o = Obstacle({100, 0, 0}, {-18, 0, 0});
+  EXPECT_NEAR(FirstConflictTime(o, kEast, kEast, 10.0), (100.0 - 7.5) / 36.0, 1e-12);
+  // Beyond the horizon: free.
+  EXPECT_EQ(FirstConflictTime(o, kEast, kEast, 2.0), kInf);
+  // Flying away from it: free.
+  EXPECT_EQ(FirstConflictTime(Obstacle({100, 0, 0}, {18, 0, 0}), kEast, -kEast, 10.0), kInf);
+}
+
+TEST(FirstConflictTime, MissDistanceDecides) {
+  // A parallel track 7 m to the side conflicts (r_safe 7.5), 8 m does not.
+  EXPECT_LT(FirstConflictTime(Obstacle({100, 7, 0}, {-18, 0, 0}), kEast, kEast, 10.0), kInf);
+  EXPECT_EQ(FirstConflictTime(Obstacle({100, 8, 0}, {-18, 0, 0}), kEast, kEast, 10.0), kInf);
+}
+
+TEST(FirstConflictTime, IntervalRadiiGrowTheCone) {
+  // 8 m miss is free for points but not once the boxes' radii are counted:
+  // a 1 m position radius, or a velocity radius that grows over 2.5 s.
+  ConeObstacle o = Obstacle({100, 8, 0}, {-18, 0, 0});
+  ASSERT_EQ(FirstConflictTime(o, kEast, kEast, 10.0), kInf);
+  o.position_radius_m = 1.0;
+  EXPECT_LT(FirstConflictTime(o, kEast, kEast, 10.0), kInf);
+  o.position_radius_m = 0.0;
+  o.velocity_radius_mps = 0.5;
+  const double t = FirstConflictTime(o, kEast, kEast, 10.0);
+  ASSERT_LT(t, kInf);
+  // At the entry time the midpoint distance equals the grown radius.
+  const Eigen::Vector3d q = o.position_m + (o.velocity_mps - kEast) * t;
+  EXPECT_NEAR(q.norm(), 7.5 + 0.5 * t, 1e-9);
+}
+
+TEST(FirstConflictTime, InsideAndSeparatingIsFree) {
+  const ConeObstacle o = Obstacle({5, 0, 0}, {0, 0, 0});
+  EXPECT_EQ(FirstConflictTime(o, kEast, kEast, 10.0), 0.0);   // closing
+  EXPECT_EQ(FirstConflictTime(o, kEast, -kEast, 10.0), kInf); // leaving
+}
+
+TEST(FirstConflictTime, ReciprocalShareDoublesTheChange) {
+  // With share 0.5 a 5 degree turn counts as the 10 degrees the pair makes
+  // together (each takes half).
+  ConeObstacle o = Obstacle({150, 0, 0}, {-18, 0, 0});
+  const Eigen::Vector3d v10 = 18.0 * FlightDirection(0.0, -5.0 * kPi / 180.0);
+  const double full = FirstConflictTime(o, kEast, v10, 10.0);
+  o.share = 0.5;
+  const double half = FirstConflictTime(o, kEast, v10, 10.0);
+  EXPECT_LT(full, kInf);  // 5 degrees alone: not enough within 10 s
+  EXPECT_EQ(half, kInf);  // 5 each: enough
+}
+
+TEST(CandidateGrid, PreferenceOrderIsDeterministicRightFirstLevelFirst) {
+  AvoidanceConfig c;
+  const std::vector<CandidateOffset> g = MakeCandidateGrid(c);
+  ASSERT_GE(g.size(), 3u);
+  EXPECT_EQ(g[0].heading_rad, 0.0);
+  EXPECT_EQ(g[0].elevation_rad, 0.0);
+  EXPECT_LT(g[1].heading_rad, 0.0);  // right first
+  EXPECT_EQ(g[1].elevation_rad, 0.0);
+  EXPECT_GT(g[2].heading_rad, 0.0);
+  // 72 headings x 13 path-angle offsets (5 and 10 degree steps; offsets of
+  // up to +-60 degrees so that +-30 degrees is covered from any preferred
+  // path angle, those beyond +-30 degrees absolute are skipped when chosen).
+  EXPECT_EQ(g.size(), 72u * 13u);
+  for (std::size_t i = 1; i < g.size(); ++i) {
+    EXPECT_LE(std::fabs(g[i - 1].heading_rad) + std::fabs(g[i - 1].elevation_rad),
+              std::fabs(g[i].heading_rad) + std::fabs(g[i].elevation_rad) + 1e-12);
+  }
+}
+
+TEST(ChooseFreeHeading, FreePreferredDirectionIsKept) {
+  AvoidanceConfig c = FullResponsibility();
+  const auto g = MakeCandidateGrid(c);
+  const auto r = ChooseFreeHeading({Obstacle({100, 50, 0}, {-18, 0, 0})}, g, kEast, 18, 0.0, 0.0, c);
+  EXPECT_TRUE(r.preferred_free);
+  EXPECT_FALSE(r.blocked);
+  EXPECT_EQ(r.yaw_rad, 0.0);
+}
+
+TEST(ChooseFreeHeading, OverlappingConesGiveTheNearestDirectionFreeOfTheirUnion) {
+  // Three head-on threats whose cones overlap around the way-point direction
+  // (east): straight ahead and 6 m either side. A greedy intersection of
+  // per-obstacle sets has nothing sound to intersect here; the union of the
+  // cones leaves free directions on both sides.
+  AvoidanceConfig c = FullResponsibility();
+  const auto g = MakeCandidateGrid(c);
+  const std::vector<ConeObstacle> obs = {Obstacle({120, 0, 0}, {-18, 0, 0}), Obstacle({110, 6, 0}, {-18, 0, 0}),
+                                         Obstacle({110, -6, 0}, {-18, 0, 0})};
+  const auto r = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
+  ASSERT_FALSE(r.preferred_free);
+  EXPECT_EQ(r.blocking.size(), 3u);
+  ASSERT_FALSE(r.blocked);
+  const Eigen::Vector3d chosen = 18.0 * FlightDirection(r.path_angle_rad, r.yaw_rad);
+  EXPECT_TRUE(Free(obs, chosen, c.cone_horizon_s));
+  // Each cone alone would allow a smaller change; the union needs more.
+  for (const ConeObstacle& o : obs) {
+    const auto single = ChooseFreeHeading({o}, g, kEast, 18, 0.0, 0.0, c);
+    EXPECT_LE(std::fabs(single.yaw_rad) + std::fabs(single.path_angle_rad),
+              std::fabs(r.yaw_rad) + std::fabs(r.path_angle_rad) + 1e-12);
+  }
+  // And no candidate earlier in preference order is free.
+  for (const CandidateOffset& k : g) {
+    if (std::fabs(k.heading_rad - r.yaw_rad) < 1e-12 && std::fabs(k.elevation_rad - r.path_angle_rad) < 1e-12) break;
+    EXPECT_FALSE(Free(obs, 18.0 * FlightDirection(k.elevation_rad, k.heading_rad), c.cone_horizon_s));
+  }
+}
+
+TEST(ChooseFreeHeading, FullyBlockedSetTakesTheLatestFirstConflict) {
+  // Obstacles on a shell 12 m around the agent, all closing on it: every
+  // candidate direction conflicts. The choice must be the candidate whose
+  // first conflict comes latest (checked by brute force over the grid).
+  AvoidanceConfig c = FullResponsibility();
+  const auto g = MakeCandidateGrid(c);
+  std::vector<ConeObstacle> obs;
+  for (int i = 0; i < 12; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      const Eigen::Vector3d dir = FlightDirection(0.5 * j, 2.0 * kPi * i / 12.0 + 0.1 * j);
+      obs.push_back(Obstacle(12.0 * dir, -6.0 * dir + Eigen::Vector3d(0.5 * i, 0, 0)));
+    }
+  }
+  const auto r = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
+  ASSERT_FALSE(r.preferred_free);
+  ASSERT_TRUE(r.blocked);
+  double best = -1.0;
+  for (const CandidateOffset& k : g) {
+    if (std::fabs(k.elevation_rad) > c.max_elevation_rad + 1e-9) continue;
+    const Eigen::Vector3d v = 18.0 * FlightDirection(k.elevation_rad, k.heading_rad);
+    double first = kInf;
+    for (const ConeObstacle& o : obs) first = std::min(first, FirstConflictTime(o, kEast, v, c.cone_horizon_s));
+    ASSERT_LT(first, kInf) << "a free candidate exists: the geometry does not block everything";
+    best = std::max(best, first);
+  }
+  EXPECT_NEAR(r.first_conflict_s, best, 1e-12);
+  EXPECT_GT(r.first_conflict_s, 0.0);
+}
+
+TEST(ChooseFreeHeading, HeadOnInsideARingTurnsRightAndStaysClearOfTheRing) {
+  // The agent flies east through the centre of a ring of 8 agents that all
+  // converge on the centre; the one straight ahead is head-on. The symmetric
+  // geometry must resolve to the right, free of every cone.
+  AvoidanceConfig c;
+  c.resolution = MultiObstacleResolution::kFreeHeading;  // reciprocal responsibility
+  c.turn_model = TurnModel::kInstant;
+  const auto g = MakeCandidateGrid(c);
+  std::vector<ConeObstacle> obs;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2.0 * kPi * i / 8.0;
+    const Eigen::Vector3d p(150.0 * std::cos(a), 150.0 * std::sin(a), 0.0);
+    if (i == 4) continue;  // the agent's own start (west)
+    ConeObstacle o = Obstacle(p, -18.0 * p.normalized());
+    o.share = 0.5;
+    obs.push_back(o);
+  }
+  const auto r = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
+  ASSERT_FALSE(r.preferred_free);
+  ASSERT_FALSE(r.blocked);
+  EXPECT_LE(r.yaw_rad, 0.0);  // right or level (climb/descent), never left first
+  const Eigen::Vector3d chosen = 18.0 * FlightDirection(r.path_angle_rad, r.yaw_rad);
+  for (const ConeObstacle& o : obs) EXPECT_EQ(FirstConflictTime(o, kEast, chosen, c.cone_horizon_s), kInf);
+}
+
+TEST(ChooseFreeHeading, SymmetricHeadOnPairBothGoToTheirOwnRight) {
+  AvoidanceConfig c;
+  const auto g = MakeCandidateGrid(c);
+  ConeObstacle b = Obstacle({150, 0, 0}, -kEast);
+  b.share = 0.5;
+  const auto ra = ChooseFreeHeading({b}, g, kEast, 18, 0.0, 0.0, c);
+  ConeObstacle a = Obstacle({-150, 0, 0}, kEast);
+  a.share = 0.5;
+  const auto rb = ChooseFreeHeading({a}, g, -kEast, 18, kPi, 0.0, c);
+  ASSERT_FALSE(ra.preferred_free);
+  ASSERT_FALSE(rb.preferred_free);
+  EXPECT_LT(ra.yaw_rad, 0.0);                    // east-bound turns south (its right)
+  EXPECT_LT(WrapAngle(rb.yaw_rad - kPi), 0.0);   // west-bound turns north (its right)
+  EXPECT_EQ(ra.path_angle_rad, 0.0);
+}
+
+}  // namespace
+}  // namespace uavsim::core
