@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/free_heading.hpp"
 #include "core/interval.hpp"
 #include "core/ivec3.hpp"
 #include "core/rng.hpp"
@@ -79,6 +80,7 @@ class AgentController {
   // (rng_) is the same with it on or off.
   static constexpr std::uint64_t kProcessNoiseStream = 0x77'6b'00'19;
   Rng process_rng_;
+  std::vector<CandidateOffset> grid_;  // free-heading candidates, built once
   std::map<std::uint32_t, VelocityEstimator> tracks_;
   bool has_prev_error_ = false;
   Eigen::Vector2d prev_error_ = Eigen::Vector2d::Zero();  // pitch, yaw
