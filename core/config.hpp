@@ -110,6 +110,17 @@ struct AvoidanceConfig {
   MissForm miss_form = MissForm::kSum;
   NegativeTau negative_tau = NegativeTau::kKeep;
   UnusableSet unusable_set = UnusableSet::kWholeCircle;
+  // Multi-obstacle resolution (issue 12).
+  MultiObstacleResolution resolution = MultiObstacleResolution::kGreedyIntersection;
+  // Free-heading resolution (core/free_heading.hpp).
+  Responsibility responsibility = Responsibility::kReciprocal;
+  double cone_horizon_s = 10.0;        // conflicts further ahead are free
+  double heading_step_rad = 0.0872664625997164788;  // candidate grid (5 deg)
+  double elevation_step_rad = 0.174532925199432958;  // candidate grid (10 deg)
+  double max_elevation_rad = 0.523598775598298873;   // |candidate path angle| (30 deg)
+  TurnModel turn_model = TurnModel::kAccelLimited;
+  // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
+  double orca_horizon_s = 10.0;
 };
 
 // Eq. 19's process noise w_k, added to the true state after each step (the
@@ -121,17 +132,6 @@ struct ProcessNoiseConfig {
   double position_sigma_m = 0.0;    // per axis, per step
   double attitude_sigma_rad = 0.0;  // pitch and yaw, per step
   bool Enabled() const { return position_sigma_m > 0.0 || attitude_sigma_rad > 0.0; }
-
-  MultiObstacleResolution resolution = MultiObstacleResolution::kGreedyIntersection;
-  // Free-heading resolution (core/free_heading.hpp).
-  Responsibility responsibility = Responsibility::kReciprocal;
-  double cone_horizon_s = 10.0;        // conflicts further ahead are free
-  double heading_step_rad = 0.0872664625997164788;  // candidate grid (5 deg)
-  double elevation_step_rad = 0.174532925199432958;  // candidate grid (10 deg)
-  double max_elevation_rad = 0.523598775598298873;   // |candidate path angle| (30 deg)
-  TurnModel turn_model = TurnModel::kAccelLimited;
-  // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
-  double orca_horizon_s = 10.0;
 };
 
 // Eq. 17 and Table I (OpenMAS numbers).
