@@ -81,7 +81,7 @@ for n in $NS; do
     ref=$("$UAVSIM" run --in-process "$yaml")
     t1=$(date +%s.%N)
     inproc_rates+=("$(awk -v s="$steps" -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", s / (b - a) }')")
-    ref_hash=$(sed -n 's/^state hash \([0-9a-f]*\).*/\1/p' <<< "$ref")
+    ref_hash=$(sed -n 's/^state hash:\{0,1\} \([0-9a-f]*\).*/\1/p' <<< "$ref")
 
     PIDS=()
     mon=0

@@ -65,7 +65,7 @@ done
 
 if [ "$mode" = hash ]; then
   reference=$("$uavsim" run --in-process "$scenario" --seed 1) || { log "FAILED: in-process run"; exit 1; }
-  expected=$(echo "$reference" | sed -n 's/^state hash \([0-9a-f]*\)$/\1/p')
+  expected=$(echo "$reference" | sed -n 's/^state hash:\{0,1\} \([0-9a-f]*\)$/\1/p')
   "$bin/uavsim-world" "$scenario" --domain "$domain" --agents "$n" --seed 1 --monitors 1 --join-timeout-s 120 \
     --log-level info >"$out/world.out" 2>"$out/world.log" &
   world=$!
