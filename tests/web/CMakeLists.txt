@@ -35,6 +35,17 @@ add_test(NAME record_export_mcap_unknown_run COMMAND ${CMAKE_COMMAND}
   "-DMATCH=--run 99: no such run \\(the record holds runs 1..6\\)" -P ${expect})
 set_tests_properties(record_export_mcap_ambiguous record_export_mcap_unknown_run PROPERTIES
   FIXTURES_REQUIRED record_montecarlo)
+add_test(NAME record_export_mcap_not_a_record COMMAND ${CMAKE_COMMAND}
+  "-DCMD=$<TARGET_FILE:uavsim>;export;${PROJECT_SOURCE_DIR}/tests/data/checks/bad_key.yaml;--mcap;${out}/none.mcap"
+  -DEXPECT=2 "-DMATCH=bad_key.yaml: not a uavsim run record" -P ${expect})
+add_test(NAME record_export_needs_a_format COMMAND ${CMAKE_COMMAND}
+  "-DCMD=$<TARGET_FILE:uavsim>;export;${rec}/montecarlo.db" -DEXPECT=2 "-DMATCH=--csv or --mcap" -P ${expect})
+# None of the refused exports left a file behind.
+add_test(NAME record_export_mcap_nothing_written COMMAND ${UAVSIM_NODE} -e
+  "for (const f of process.argv.slice(1)) if (require('fs').existsSync(f)) { console.error(f + ' exists'); process.exit(1); }"
+  ${out}/none.mcap ${out}/none.mcap.partial)
+set_tests_properties(record_export_mcap_nothing_written PROPERTIES DEPENDS
+  "record_export_mcap_ambiguous;record_export_mcap_unknown_run;record_export_mcap_not_a_record")
 
 if(UAVSIM_BUILD_DDS)
   # Real distributed runs with --live on DDS domains 112 and 113 (ports 28112, 28113).
