@@ -32,7 +32,7 @@ struct RunDistributedArgs {
   std::optional<int> live_port;            // --live PORT: the monitor serves the live view (3-D page, Foxglove)
   int verbosity = 0;                       // -v (repeatable): children's log level
   double join_timeout_s = 30.0;            // --join-timeout-s
-  double lost_deadline_s = 2.0;            // --lost-deadline-s
+  double lost_deadline_s = 1.5;            // --lost-deadline-s (the floor of the world's adaptive deadline)
   double grace_s = 3.0;                    // SIGTERM -> SIGKILL grace period
   dds::NodeOptions node;                   // --profiles, ...: forwarded to every child
   // Monte Carlo (uavsim montecarlo): the same processes serve `runs` runs,

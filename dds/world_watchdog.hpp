@@ -3,8 +3,12 @@
 //  - the world is the participant that assigned the current run: its GUID
 //    prefix is pinned by Pin(); ticks and the shutdown command count only
 //    from it (FromWorld), any writer before the first assignment;
-//  - in a run, no valid tick for world_timeout_s (start_timeout_s before the
-//    run's first tick: the world's start phase) means the world is lost;
+//  - in a run, no valid tick for the adaptive deadline (start_timeout_s
+//    before the run's first tick: the world's start phase) means the world
+//    is lost. The deadline is core::LossDeadline over the intervals between
+//    the run's ticks: world_timeout_s while ticks come fast, 10 x the
+//    longest of the last 64 intervals on a slow (loaded, large) run, at most
+//    60 s; a slow machine is not a dead world;
 //  - once the pinned world's tick writer was seen matched and alive, it
 //    being unmatched or not alive any more means the world left.
 // The node feeds it the tick reader's view of the pinned prefix (Check).
@@ -12,6 +16,8 @@
 
 #include <chrono>
 #include <string>
+
+#include "core/loss_deadline.hpp"
 
 namespace uavsim::dds {
 
@@ -24,8 +30,7 @@ class WorldWatchdog {
     kGone,    // the pinned world's tick writer was alive and is not any more
   };
 
-  WorldWatchdog(double world_timeout_s, double start_timeout_s)
-      : world_timeout_s_(world_timeout_s), start_timeout_s_(start_timeout_s) {}
+  WorldWatchdog(double world_timeout_s, double start_timeout_s);
 
   // The participant that assigned the run (its GUID prefix text).
   void Pin(const std::string& prefix) { pinned_ = prefix; }
@@ -44,8 +49,8 @@ class WorldWatchdog {
   // A valid tick of the pinned world came at `now`.
   void Ticked(Clock::time_point now);
   bool ticked() const { return ticked_; }
-  // The silence allowed now: world_timeout_s once the run ticked, else start_timeout_s.
-  double limit_s() const { return ticked_ ? world_timeout_s_ : start_timeout_s_; }
+  // The silence allowed now: the adaptive deadline once the run ticked, else start_timeout_s.
+  double limit_s() const { return ticked_ ? deadline_.deadline_s() : start_timeout_s_; }
 
   // `world_matched`: the tick reader is matched with the pinned prefix
   // (false when nothing is pinned); `alive_writers`: its live tick writers.
@@ -54,6 +59,7 @@ class WorldWatchdog {
  private:
   double world_timeout_s_;
   double start_timeout_s_;
+  core::LossDeadline deadline_;
   std::string pinned_;
   bool in_run_ = false;
   bool ticked_ = false;
