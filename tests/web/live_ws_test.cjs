@@ -128,6 +128,12 @@ async function main() {
     assert.ok('decision' in agent.msg, 'the agent channel carries the decision');
     assert.ok(binaries.some((b) => b[0] === 2), 'time frames');
 
+    // A malformed request gets a status message; the connection stays.
+    ws.send('not json');
+    const status = await waitFor(() => texts.find((t) => t.op === 'status'), 5000, 'status for a malformed request');
+    assert.equal(status.level, 2);
+    assert.match(status.message, /malformed request/);
+
     // Unsubscribe: after the frames already on their way, no more.
     ws.send(JSON.stringify({ op: 'unsubscribe', subscriptionIds: [subs.frame, subs.scene, subs.agent] }));
     await sleep(1000);
