@@ -22,6 +22,8 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
+#include "record/json_text.hpp"
+
 namespace uavsim::monitor {
 namespace {
 
@@ -32,24 +34,9 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
 constexpr const char* kSubprotocol = "foxglove.websocket.v1";
+constexpr int kClientSendBufferBytes = 128 * 1024;
 
-std::string Esc(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", u);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  return o + '"';
-}
+std::string Esc(const std::string& s) { return record::JsonQuoted(s); }
 
 void PutLe(unsigned char* p, std::uint64_t v, int bytes) {
   for (int i = 0; i < bytes; ++i) p[i] = static_cast<unsigned char>((v >> (8 * i)) & 0xFF);
@@ -276,6 +263,12 @@ std::string LiveServer::Impl::Advertise(const std::vector<Channel>& chans) const
 void LiveServer::Impl::Accept() {
   acceptor.async_accept(ioc, [this](beast::error_code ec, tcp::socket socket) {
     if (ec) return;  // closed at shutdown
+    // A bounded kernel send buffer per client: a client that stops reading
+    // fills it (and then its own frame queue) within a few frames instead of
+    // the several MB that send-buffer autotuning would let pile up, so its
+    // frames are dropped early and its memory stays bounded.
+    beast::error_code opt_ec;
+    socket.set_option(net::socket_base::send_buffer_size(kClientSendBufferBytes), opt_ec);
     ServeHttp(std::make_shared<beast::tcp_stream>(std::move(socket)));
     Accept();
   });

@@ -12,6 +12,7 @@ add_library(uavsim_record STATIC
   mcap_writer.cpp
   foxglove_schemas.cpp
   foxglove_scene.cpp
+  json_text.cpp
 )
 target_include_directories(uavsim_record PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavsim_record

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "record/foxglove_schemas.hpp"
+#include "record/json_text.hpp"
 
 namespace uavsim::record {
 namespace {
@@ -39,23 +40,7 @@ void Short(std::string& o, double v) {
   std::snprintf(buf, sizeof buf, "%.3f", v);
   o += buf;
 }
-void Str(std::string& o, const std::string& s) {
-  o += '"';
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", u);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  o += '"';
-}
+void Str(std::string& o, const std::string& s) { o += JsonQuoted(s); }
 void Bool(std::string& o, bool b) { o += b ? "true" : "false"; }
 void Time(std::string& o, std::uint64_t t_ns) {
   o += "{\"sec\":" + std::to_string(t_ns / 1000000000ULL) + ",\"nsec\":" + std::to_string(t_ns % 1000000000ULL) + "}";

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/hex.hpp"
+#include "record/json_text.hpp"
 
 namespace uavsim::record {
 
@@ -19,22 +20,7 @@ std::string Num(double v) {
   return buf;
 }
 
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string Quoted(const std::string& s) { return JsonQuoted(s); }
 
 // Every event of the run as it happened: the record's, then `run_ended`
 // (kept in the runs row, not as an event).

@@ -56,7 +56,8 @@ target_compile_definitions(loader_scenario_loader_test PRIVATE
   UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The run record (record/) and its commands (cli/check, report, export).
-uavsim_unit_test(record_writer_test unit/record/record_writer_test.cpp unit/record/run_files_test.cpp)
+uavsim_unit_test(record_writer_test unit/record/record_writer_test.cpp unit/record/run_files_test.cpp
+  unit/record/json_text_test.cpp)
 uavsim_unit_test(record_mcap_test unit/record/mcap_writer_test.cpp unit/record/foxglove_scene_test.cpp)
 target_link_libraries(record_mcap_test PRIVATE uavsim_record)
 target_link_libraries(record_writer_test PRIVATE uavsim_record uavsim_loader SQLite::SQLite3)
