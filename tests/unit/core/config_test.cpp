@@ -1,4 +1,4 @@
-// core/config: the four presets of the Monte-Carlo study and the option
+// core/config: the presets of the Monte-Carlo study and the option
 // names (which the scenario files use).
 #include "core/config.hpp"
 
@@ -8,7 +8,8 @@ namespace uavsim::core {
 namespace {
 
 TEST(Presets, NamesAndUnknown) {
-  EXPECT_EQ(PresetNames(), (std::vector<std::string>{"off", "point", "interval-paper", "interval"}));
+  EXPECT_EQ(PresetNames(), (std::vector<std::string>{"off", "point", "orca", "interval-paper", "interval-greedy",
+                                                    "interval-free-heading", "interval"}));
   for (const std::string& n : PresetNames()) EXPECT_TRUE(PresetConfig(n).has_value()) << n;
   EXPECT_FALSE(PresetConfig("Interval").has_value());
   EXPECT_FALSE(PresetConfig("").has_value());
