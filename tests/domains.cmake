@@ -71,6 +71,7 @@ uavsim_domains(MULTIHOST_RUN_FORWARDING 123 124) # --peers, --discovery-server
 uavsim_domains(MULTIHOST_NETNS_RING8 125 127)
 # tests/integration/rogue_test.cpp, loss_test.cpp
 uavsim_domains(ROGUE_S2 130)
+uavsim_domains(ROGUE_S2_P2P 131)
 uavsim_domains(ROGUE_S3 132)
 uavsim_domains(LOSS_S2_1 134)
 uavsim_domains(LOSS_S3_1 135)

@@ -38,7 +38,10 @@ void ExpectKinds(const std::string& what, const std::string& line, const std::ve
   }
 }
 
-void RogueRun(const std::string& name, int domain) {
+// `p2p`: the world runs with --delivery p2p (agents read every state, so they
+// see and must reject the rogue's states too); otherwise hub delivery, where
+// agents read no states and only the rogue's oversized ticks reach them.
+void RogueRun(const std::string& name, int domain, bool p2p) {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
   const long separation_rows = SeparationRows(scenario, reference);
@@ -49,8 +52,9 @@ void RogueRun(const std::string& name, int domain) {
   cli::ChildProcess& rogue = nodes.StartProgram(
       "rogue", UAVSIM_ROGUE, {"--domain", std::to_string(domain), "--rounds", "40", "--timeout-s", "60"});
   // Paced (ticks every dt/10) so the rogue's samples arrive during the run.
-  cli::ChildProcess& world = nodes.StartWorld(
-      Scenario(name), {"--monitors", "1", "--join-timeout-s", "20", "--mode", "realtime", "--speed", "10"});
+  std::vector<std::string> world_args{"--monitors", "1", "--join-timeout-s", "20", "--mode", "realtime", "--speed", "10"};
+  if (p2p) world_args.insert(world_args.end(), {"--delivery", "p2p"});
+  cli::ChildProcess& world = nodes.StartWorld(Scenario(name), world_args);
   ASSERT_TRUE(world.WaitFor(60.0)) << "world still running after 60 s";
   EXPECT_EQ(world.exit_code(), 0) << nodes.StderrOf(world);
   ASSERT_TRUE(rogue.WaitFor(20.0)) << "rogue still running";
@@ -77,13 +81,18 @@ void RogueRun(const std::string& name, int domain) {
   EXPECT_EQ(Occurrences(world_err, "sample from " + rogue_prefix), 1u) << world_err;
 
   EXPECT_TRUE(nodes.WaitAll(15.0)) << "processes still running 15 s after the world";
-  // Agents: states of every kind and the oversized ticks counted; the rogue logged once.
+  // Agents: the oversized ticks counted (and with peer-to-peer delivery the
+  // states of every kind); the rogue logged once.
   for (cli::ChildProcess* agent : nodes.agents()) {
     EXPECT_EQ(agent->exit_code(), 0) << nodes.StderrOf(*agent);
     const std::string err = nodes.StderrOf(*agent);
-    ExpectKinds("agent", LineWith(err, "rejected samples:"),
-                {"non-finite", "wrong-run", "stale-step", "future-step", "unknown-agent", "foreign-writer",
-                 "oversized"});
+    if (p2p) {
+      ExpectKinds("agent", LineWith(err, "rejected samples:"),
+                  {"non-finite", "wrong-run", "stale-step", "future-step", "unknown-agent", "foreign-writer",
+                   "oversized"});
+    } else {
+      ExpectKinds("agent", LineWith(err, "rejected samples:"), {"oversized"});
+    }
     EXPECT_EQ(Occurrences(err, "sample from " + rogue_prefix), 1u) << err;
   }
   // Monitor: the run's record is unchanged; rejects in the summary and the
@@ -104,8 +113,13 @@ void RogueRun(const std::string& name, int domain) {
   EXPECT_EQ(static_cast<long>(reader.Separations(id).size()), separation_rows);
 }
 
-TEST(RogueInput, S2HeadOnRejectsRogueSamplesHashUnchanged) { RogueRun("s2_head_on", UAVSIM_DOMAIN_ROGUE_S2); }
-TEST(RogueInput, S3ConcentricRejectsRogueSamplesHashUnchanged) { RogueRun("s3_concentric", UAVSIM_DOMAIN_ROGUE_S3); }
+TEST(RogueInput, S2HeadOnRejectsRogueSamplesHashUnchanged) { RogueRun("s2_head_on", UAVSIM_DOMAIN_ROGUE_S2, false); }
+TEST(RogueInput, S3ConcentricRejectsRogueSamplesHashUnchanged) {
+  RogueRun("s3_concentric", UAVSIM_DOMAIN_ROGUE_S3, false);
+}
+TEST(RogueInput, S2HeadOnPeerToPeerRejectsRogueSamplesHashUnchanged) {
+  RogueRun("s2_head_on", UAVSIM_DOMAIN_ROGUE_S2_P2P, true);
+}
 
 }  // namespace
 }  // namespace uavsim::itest
