@@ -222,12 +222,14 @@ rogue)
   # A run that does not complete (a join or state 0 that never arrives: seen
   # about once in 15 runs on a loaded machine, with the rogues' failing
   # handshakes going on) is an availability failure, not an injection: it is
-  # reported and retried once. The rogues' reports below are strict.
+  # reported and retried (twice: in a full parallel ctest run on 2 cores both
+  # of two attempts once timed out waiting for the monitor's join). The
+  # rogues' reports below are strict.
   attempt=1
-  until run_uavsim "secure-$attempt" --secure "$work/sec" --domain "$domain" --join-timeout-s 15 -v; do
+  until run_uavsim "secure-$attempt" --secure "$work/sec" --domain "$domain" --join-timeout-s 30 -v; do
     echo "NOTE: secured run attempt $attempt with rogues present did not complete:"
     grep -E "join timeout|sent no state 0" "$work/secure-$attempt.err" | sed 's/^/NOTE:   /'
-    [ "$attempt" -ge 2 ] && fail "the secured run did not complete in $attempt attempts"
+    [ "$attempt" -ge 3 ] && fail "the secured run did not complete in $attempt attempts"
     attempt=$((attempt + 1))
   done
   expect_hash "secure-$attempt" "$hash" 0
