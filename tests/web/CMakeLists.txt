@@ -39,7 +39,7 @@ add_test(NAME record_export_mcap_not_a_record COMMAND ${CMAKE_COMMAND}
   "-DCMD=$<TARGET_FILE:uavsim>;export;${PROJECT_SOURCE_DIR}/tests/data/checks/bad_key.yaml;--mcap;${out}/none.mcap"
   -DEXPECT=2 "-DMATCH=bad_key.yaml: not a uavsim run record" -P ${expect})
 add_test(NAME record_export_needs_a_format COMMAND ${CMAKE_COMMAND}
-  "-DCMD=$<TARGET_FILE:uavsim>;export;${rec}/montecarlo.db" -DEXPECT=2 "-DMATCH=--csv or --mcap" -P ${expect})
+  "-DCMD=$<TARGET_FILE:uavsim>;export;${rec}/montecarlo.db" -DEXPECT=2 "-DMATCH=--csv, --mcap or --run-files" -P ${expect})
 # None of the refused exports left a file behind.
 add_test(NAME record_export_mcap_nothing_written COMMAND ${UAVSIM_NODE} -e
   "for (const f of process.argv.slice(1)) if (require('fs').existsSync(f)) { console.error(f + ' exists'); process.exit(1); }"
