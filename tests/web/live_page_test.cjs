@@ -37,7 +37,10 @@ async function main() {
     const errors = [];
     page.on('pageerror', (e) => errors.push(String(e)));
     await page.goto(`http://127.0.0.1:${port}/${query}`);
-    await page.waitForFunction((k) => window.uavsim && window.uavsim.step >= k, minStep, { timeout: 90000 });
+    // Step k reached and several frames in (a page that joins late may see
+    // step k in its first frame); a timeout here fails the test.
+    await page.waitForFunction((k) => window.uavsim && window.uavsim.step >= k && window.uavsim.frames >= 3, minStep,
+      { timeout: 90000 });
     const s = await page.evaluate(() => ({
       renderer: uavsim.renderer, error: uavsim.error, markers: uavsim.markerCount, agents: uavsim.agents,
       onScreen: uavsim.markersOnScreen(), lit: uavsim.litFraction(), step: uavsim.step, time_s: uavsim.time_s,
