@@ -118,8 +118,7 @@ void AgentNode::HandleAssigns() {
     }
     node_.RenameLogger(LoggerName(static_cast<int>(r.slot)));
     r.controller = std::make_unique<core::AgentController>(r.slot, r.scenario.agents[r.slot], r.scenario.algorithm,
-                                                           r.scenario.dt_s, r.scenario.waypoint_tolerance_m,
-                                                           a.seed());
+                                                           r.scenario.dt_s, r.scenario.waypoint_tolerance_m, a.seed());
     r.own = core::InitialStates(r.scenario, a.seed(), a.perturb()).at(r.slot);
     r.readers_expected = a.state_readers_expected();
     r.slot_prefix.assign(a.slot_participants().begin(), a.slot_participants().end());
@@ -204,7 +203,7 @@ void AgentNode::HandleStates() {
   const std::string own_prefix = node_.participant().prefix();
   state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo& info) {
     const std::string source = dds::PrefixOf(info.publication_handle);
-    if (source == own_prefix) return;  // ours, looped back
+    if (source == own_prefix) return;   // ours, looped back
     if (!run_->own.IsActive()) return;  // we left the run: nothing more to sense
     const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
     // A peer is at most one step ahead of us (lockstep).

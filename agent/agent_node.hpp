@@ -32,13 +32,13 @@ namespace uavsim::agent {
 
 struct AgentOptions {
   dds::NodeOptions node;
-  int requested_slot = -1;         // --slot, -1 = any
-  double world_timeout_s = 3.0;    // no tick for this long in a run: world lost
+  int requested_slot = -1;       // --slot, -1 = any
+  double world_timeout_s = 3.0;  // no tick for this long in a run: world lost
   // Before a run's first tick the world waits up to its --start-timeout-s
   // (10 s) for every agent's state 0: no tick for this long then is a lost world.
   double start_timeout_s = 12.0;
-  double ready_timeout_s = 5.0;    // wait this long for state readers to match
-  bool persist = false;            // survive the world leaving (serve the next world)
+  double ready_timeout_s = 5.0;  // wait this long for state readers to match
+  bool persist = false;          // survive the world leaving (serve the next world)
 };
 
 class AgentNode {
@@ -56,7 +56,7 @@ class AgentNode {
     core::Scenario scenario;
     std::unique_ptr<core::AgentController> controller;
     core::AgentState own;
-    std::uint64_t own_step = 0;         // step of `own`
+    std::uint64_t own_step = 0;  // step of `own`
     bool published_initial = false;
     std::uint32_t readers_expected = 0;
     Clock::time_point assigned_at;

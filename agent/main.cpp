@@ -10,8 +10,7 @@ int main(int argc, char** argv) {
   uavsim::dds::AddNodeOptions(app, options.node);
   app.add_option("--slot", options.requested_slot, "agent id to ask the world for (default: any)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--world-timeout-s", options.world_timeout_s,
-                 "in a run, exit when no tick came for this long")
+  app.add_option("--world-timeout-s", options.world_timeout_s, "in a run, exit when no tick came for this long")
       ->check(CLI::PositiveNumber);
   app.add_option("--ready-timeout-s", options.ready_timeout_s,
                  "how long to wait for the other state readers to match before state 0")

@@ -56,8 +56,8 @@ void BM_AgentStep(benchmark::State& state) {
 BENCHMARK(BM_AgentStep)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
 
 void BM_S3RunInProcess(benchmark::State& state) {
-  const Scenario s = uavsim::loader::LoadScenarioFile(std::string(UAVSIM_SOURCE_DIR) +
-                                                      "/config/scenarios/s3_concentric.yaml");
+  const Scenario s =
+      uavsim::loader::LoadScenarioFile(std::string(UAVSIM_SOURCE_DIR) + "/config/scenarios/s3_concentric.yaml");
   RunOptions o;
   o.keep_states = false;
   std::uint64_t seed = 1;

@@ -40,8 +40,8 @@ void CheckClearance(const loader::Checks& checks, const record::RecordReader& re
     named[found] = true;
     const core::PairSeparation& p = pairs[found];
     out.push_back({run.run_id, "min_clearance_m " + want.pair, p.min_clearance_m >= want.clearance_m,
-                   Fmt("%.2f m", p.min_clearance_m) + " at t=" + Fmt("%.2f s", p.time_s) + ", want >= " +
-                       Fmt("%.2f m", want.clearance_m)});
+                   Fmt("%.2f m", p.min_clearance_m) + " at t=" + Fmt("%.2f s", p.time_s) +
+                       ", want >= " + Fmt("%.2f m", want.clearance_m)});
   }
   if (!checks.min_clearance_default_m) return;
   if (!run.outcome) {
@@ -52,9 +52,9 @@ void CheckClearance(const loader::Checks& checks, const record::RecordReader& re
     if (named[i]) continue;
     const core::PairSeparation& p = pairs[i];
     const double want = *checks.min_clearance_default_m;
-    out.push_back({run.run_id, "min_clearance_m " + name(p.agent_a) + "-" + name(p.agent_b), p.min_clearance_m >= want,
-                   Fmt("%.2f m", p.min_clearance_m) + " at t=" + Fmt("%.2f s", p.time_s) + ", want >= " +
-                       Fmt("%.2f m", want)});
+    out.push_back(
+        {run.run_id, "min_clearance_m " + name(p.agent_a) + "-" + name(p.agent_b), p.min_clearance_m >= want,
+         Fmt("%.2f m", p.min_clearance_m) + " at t=" + Fmt("%.2f s", p.time_s) + ", want >= " + Fmt("%.2f m", want)});
   }
 }
 
@@ -85,11 +85,12 @@ void CheckRun(const loader::Checks& checks, const record::RecordReader& reader, 
   const std::vector<record::GapRow> gaps = reader.Gaps(id);
   const std::string recorded = HashHex(reader.HashOfStates(id));
   if (!gaps.empty()) {
-    out.push_back({id, "states_recorded", false, std::to_string(gaps.size()) + " gap(s), first at steps " +
-                                                     std::to_string(gaps[0].from_step) + ".." +
-                                                     std::to_string(gaps[0].to_step) + " (" + gaps[0].reason + ")"});
+    out.push_back({id, "states_recorded", false,
+                   std::to_string(gaps.size()) + " gap(s), first at steps " + std::to_string(gaps[0].from_step) + ".." +
+                       std::to_string(gaps[0].to_step) + " (" + gaps[0].reason + ")"});
   } else if (!run.outcome) {
-    out.push_back({id, "states_recorded", false, "no outcome to compare with (recorded states hash to " + recorded + ")"});
+    out.push_back(
+        {id, "states_recorded", false, "no outcome to compare with (recorded states hash to " + recorded + ")"});
   } else {
     const bool same = recorded == run.outcome->state_hash;
     out.push_back({id, "states_recorded", same,
@@ -155,8 +156,8 @@ std::vector<CheckResult> EvaluateChecks(const loader::Checks& checks, const reco
   }
   if (checks.max_collided_runs) {
     out.push_back({0, "max_collided_runs", collided <= *checks.max_collided_runs,
-                   std::to_string(collided) + " of " + std::to_string(run_ids.size()) + " runs collided, want <= " +
-                       std::to_string(*checks.max_collided_runs)});
+                   std::to_string(collided) + " of " + std::to_string(run_ids.size()) +
+                       " runs collided, want <= " + std::to_string(*checks.max_collided_runs)});
   }
   return out;
 }

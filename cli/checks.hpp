@@ -23,7 +23,7 @@ struct CheckResult {
   std::int64_t run_id = 0;  // 0 for checks over all runs
   std::string name;         // e.g. "min_clearance_m A1-A2"
   bool pass = false;
-  std::string measured;     // the measured value against the expectation
+  std::string measured;  // the measured value against the expectation
 };
 
 std::vector<CheckResult> EvaluateChecks(const loader::Checks& checks, const record::RecordReader& reader,

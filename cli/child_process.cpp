@@ -50,8 +50,10 @@ ChildProcess::ChildProcess(std::string name, const std::string& exe, const std::
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    if (capture_stdout) ::dup2(pipe_fds[1], STDOUT_FILENO);
-    else if (!stdout_path.empty()) RedirectTo(stdout_path, STDOUT_FILENO);
+    if (capture_stdout)
+      ::dup2(pipe_fds[1], STDOUT_FILENO);
+    else if (!stdout_path.empty())
+      RedirectTo(stdout_path, STDOUT_FILENO);
     if (!stderr_path.empty()) RedirectTo(stderr_path, STDERR_FILENO);
     ::execv(exe.c_str(), argv.data());
     ::_exit(127);

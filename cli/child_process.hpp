@@ -22,8 +22,7 @@ class ChildProcess {
   // std::runtime_error if fork or pipe fails; an exec failure shows as exit
   // code 127.
   ChildProcess(std::string name, const std::string& exe, const std::vector<std::string>& args,
-               bool capture_stdout = false, const std::string& stdout_path = "",
-               const std::string& stderr_path = "");
+               bool capture_stdout = false, const std::string& stdout_path = "", const std::string& stderr_path = "");
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

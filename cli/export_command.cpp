@@ -67,17 +67,20 @@ std::optional<record::RunRow> ChooseRun(const record::RecordReader& reader, cons
     for (const record::RunRow& r : runs) {
       if (r.run_id == *opt.run_id) return r;
     }
-    std::cerr << "uavsim: error: export: " << opt.record << ": --run " << *opt.run_id << ": no such run (the record holds ";
-    if (runs.empty()) std::cerr << "no runs)\n";
-    else std::cerr << "runs " << runs.front().run_id << ".." << runs.back().run_id << ")\n";
+    std::cerr << "uavsim: error: export: " << opt.record << ": --run " << *opt.run_id
+              << ": no such run (the record holds ";
+    if (runs.empty())
+      std::cerr << "no runs)\n";
+    else
+      std::cerr << "runs " << runs.front().run_id << ".." << runs.back().run_id << ")\n";
     return std::nullopt;
   }
   if (runs.size() == 1) return runs.front();
   if (runs.empty()) {
     std::cerr << "uavsim: error: export: " << opt.record << ": the record holds no run\n";
   } else {
-    std::cerr << "uavsim: error: export: " << opt.record << " holds " << runs.size() << " runs (ids " << runs.front().run_id
-              << ".." << runs.back().run_id << "): choose one with --run ID\n";
+    std::cerr << "uavsim: error: export: " << opt.record << " holds " << runs.size() << " runs (ids "
+              << runs.front().run_id << ".." << runs.back().run_id << "): choose one with --run ID\n";
   }
   return std::nullopt;
 }
@@ -182,11 +185,12 @@ int Run(const Options& opt) {
 
 std::function<int()> AddExportCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("export", "Export a run record as CSV tables, each run's files, or one run as an MCAP file");
+  CLI::App* cmd =
+      app.add_subcommand("export", "Export a run record as CSV tables, each run's files, or one run as an MCAP file");
   cmd->add_option("record", opt->record, "Run record (SQLite .db)")->required();
   auto* csv = cmd->add_option("--csv", opt->csv_dir, "Directory for <table>.csv (created if needed)");
-  auto* mcap = cmd->add_option("--mcap", opt->mcap_path,
-                               "Write one run as an indexed MCAP file for Foxglove / Lichtblick");
+  auto* mcap =
+      cmd->add_option("--mcap", opt->mcap_path, "Write one run as an indexed MCAP file for Foxglove / Lichtblick");
   cmd->add_option("--run", opt->run_id, "Run id to export with --mcap (needed if the record holds several)");
   auto* files = cmd->add_option("--run-files", opt->run_files_dir,
                                 "Directory for run-<id>/{scenario.yaml,separations.csv,events.csv,summary.json} "

@@ -75,7 +75,9 @@ void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
   dds::AddSharedNodeOptions(run_cmd, args.node);
   run_cmd.add_option("--seed", args.seed, "Run seed (default: the scenario's seed)")
       ->check(CLI::NonNegativeNumber);  // CLI11 would wrap -3 to 2^64 - 3
-  run_cmd.add_option("--domain", args.domain_id, "DDS domain id of the run's processes (default: from the pid, 1..99; the tests use 100..232)")
+  run_cmd
+      .add_option("--domain", args.domain_id,
+                  "DDS domain id of the run's processes (default: from the pid, 1..99; the tests use 100..232)")
       ->check(CLI::Range(0, 232));
   run_cmd.add_option("--agents", args.agents, "Agent processes (default: the scenario's agent count)")
       ->check(CLI::PositiveNumber);
@@ -86,9 +88,11 @@ void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
       ->check(CLI::Range(1, 65535));
   run_cmd.add_flag("-v,--verbose", args.verbosity, "More log output from the processes (repeatable)");
   run_cmd.add_option("--join-timeout-s", args.join_timeout_s, "How long the world waits for its agents")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   run_cmd.add_option("--lost-deadline-s", args.lost_deadline_s, "Silence after which an agent is declared lost")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 std::string FindNodeBinaries() {
@@ -146,19 +150,33 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
   }
   children.push_back(std::make_unique<ChildProcess>("monitor", bin + "/uavsim-monitor", with_node_args(monitor_args)));
   for (std::uint32_t i = 0; i < n; ++i) {
-    children.push_back(std::make_unique<ChildProcess>(
-        "agent", bin + "/uavsim-agent", with_node_args({"--domain", d, "--log-level", level})));
+    children.push_back(std::make_unique<ChildProcess>("agent", bin + "/uavsim-agent",
+                                                      with_node_args({"--domain", d, "--log-level", level})));
   }
-  std::vector<std::string> world_args{args.scenario_path, "--domain", d, "--seed", std::to_string(seed),
-                                      "--runs", std::to_string(args.runs),
-                                      "--agents", std::to_string(n), "--monitors", "1",
-                                      "--mode", args.realtime ? "realtime" : "fast", "--speed", Fixed(args.speed),
-                                      "--join-timeout-s", Fixed(args.join_timeout_s),
-                                      "--lost-deadline-s", Fixed(args.lost_deadline_s), "--progress",
-                                      "--log-level", level};
+  std::vector<std::string> world_args{args.scenario_path,
+                                      "--domain",
+                                      d,
+                                      "--seed",
+                                      std::to_string(seed),
+                                      "--runs",
+                                      std::to_string(args.runs),
+                                      "--agents",
+                                      std::to_string(n),
+                                      "--monitors",
+                                      "1",
+                                      "--mode",
+                                      args.realtime ? "realtime" : "fast",
+                                      "--speed",
+                                      Fixed(args.speed),
+                                      "--join-timeout-s",
+                                      Fixed(args.join_timeout_s),
+                                      "--lost-deadline-s",
+                                      Fixed(args.lost_deadline_s),
+                                      "--progress",
+                                      "--log-level",
+                                      level};
   if (args.perturb) world_args.push_back("--perturb");
-  children.push_back(
-      std::make_unique<ChildProcess>("world", bin + "/uavsim-world", with_node_args(world_args), true));
+  children.push_back(std::make_unique<ChildProcess>("world", bin + "/uavsim-world", with_node_args(world_args), true));
   ChildProcess& world = *children.back();
 
   const bool tty = args.step_progress && ::isatty(STDERR_FILENO) != 0;
@@ -260,7 +278,8 @@ int RunDistributed(const RunDistributedArgs& args) {
         std::fprintf(stderr, "uavsim: error: %s\n", e.what());
         if (rc == 0) rc = 1;
       }
-      std::printf("record: %s, %s/run-%s/summary.json\n", db.c_str(), args.out_dir.c_str(), core::Hex16(o.run_id).c_str());
+      std::printf("record: %s, %s/run-%s/summary.json\n", db.c_str(), args.out_dir.c_str(),
+                  core::Hex16(o.run_id).c_str());
     } else {
       std::printf("record: %s\n", args.record_path.c_str());
     }

@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <vector>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -27,25 +27,25 @@ namespace uavsim::cli {
 constexpr int kAutoDomainLast = 99;
 
 struct RunDistributedArgs {
-  std::string scenario_path;               // set by the caller (the run positional)
-  std::optional<std::uint64_t> seed;       // --seed, default: the scenario's default_seed
-  std::optional<int> domain_id;            // --domain, default: 1 + pid % kAutoDomainLast
-  std::optional<std::uint32_t> agents;     // --agents, default: the scenario's count
-  bool realtime = false;                   // --realtime: ticks paced at dt / speed
-  double speed = 1.0;                      // --speed: real-time factor
-  std::string out_dir = "out";             // --out: the monitor's run records
-  std::string record_path;                 // --record: the monitor writes this SQLite run record instead
-  std::optional<int> live_port;            // --live PORT: the monitor serves the live view (3-D page, Foxglove)
-  int verbosity = 0;                       // -v (repeatable): children's log level
-  double join_timeout_s = 30.0;            // --join-timeout-s
-  double lost_deadline_s = 1.5;            // --lost-deadline-s (the floor of the world's adaptive deadline)
-  double grace_s = 3.0;                    // SIGTERM -> SIGKILL grace period
-  dds::NodeOptions node;                   // --profiles, ...: forwarded to every child
+  std::string scenario_path;            // set by the caller (the run positional)
+  std::optional<std::uint64_t> seed;    // --seed, default: the scenario's default_seed
+  std::optional<int> domain_id;         // --domain, default: 1 + pid % kAutoDomainLast
+  std::optional<std::uint32_t> agents;  // --agents, default: the scenario's count
+  bool realtime = false;                // --realtime: ticks paced at dt / speed
+  double speed = 1.0;                   // --speed: real-time factor
+  std::string out_dir = "out";          // --out: the monitor's run records
+  std::string record_path;              // --record: the monitor writes this SQLite run record instead
+  std::optional<int> live_port;         // --live PORT: the monitor serves the live view (3-D page, Foxglove)
+  int verbosity = 0;                    // -v (repeatable): children's log level
+  double join_timeout_s = 30.0;         // --join-timeout-s
+  double lost_deadline_s = 1.5;         // --lost-deadline-s (the floor of the world's adaptive deadline)
+  double grace_s = 3.0;                 // SIGTERM -> SIGKILL grace period
+  dds::NodeOptions node;                // --profiles, ...: forwarded to every child
   // Monte Carlo (uavsim montecarlo): the same processes serve `runs` runs,
   // seeds seed, seed+1, ..., perturbed if `perturb`.
   std::uint32_t runs = 1;
   bool perturb = false;
-  bool step_progress = true;               // print "step k / n" on stderr
+  bool step_progress = true;  // print "step k / n" on stderr
 };
 
 // The world's outcome report of one run (core/world_report.hpp).

@@ -79,8 +79,7 @@ int main(int argc, char** argv) {
   run->add_option("scenario", run_path, "Scenario YAML file")->required();
   run->add_flag("--in-process", in_process, "Run every agent in this process (the reference simulator)");
   bool perturb = false;
-  run->add_flag("--perturb", perturb,
-                "Perturb the initial states from the seed, as Monte-Carlo run 'seed' does");
+  run->add_flag("--perturb", perturb, "Perturb the initial states from the seed, as Monte-Carlo run 'seed' does");
   std::string record_path;
   run->add_option("--record", record_path, "Also write the run into this run record (SQLite; created or appended to)");
 #ifdef UAVSIM_WITH_DDS

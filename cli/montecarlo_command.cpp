@@ -73,14 +73,15 @@ class Progress {
     const int pct = static_cast<int>(100 * done / total_);
     if (tty_) {
       const int width = 30, filled = width * pct / 100;
-      std::fprintf(stderr, "\r[%s%s] %3d%% %llu/%llu runs, %.1f s elapsed, ETA %.1f s", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), pct, static_cast<unsigned long long>(done),
-                   static_cast<unsigned long long>(total_), elapsed_s, eta_s);
+      std::fprintf(stderr, "\r[%s%s] %3d%% %llu/%llu runs, %.1f s elapsed, ETA %.1f s",
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), pct,
+                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_), elapsed_s, eta_s);
       if (done == total_) std::fprintf(stderr, "\n");
     } else if (pct / 10 != last_decile_ || done == total_) {
       last_decile_ = pct / 10;
       std::fprintf(stderr, "montecarlo: %llu/%llu runs (%d%%), %.1f s elapsed, ETA %.1f s\n",
-                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_), pct, elapsed_s, eta_s);
+                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_), pct, elapsed_s,
+                   eta_s);
     }
   }
   double ElapsedS() const { return (NowUs() - start_) * 1e-6; }
@@ -126,7 +127,8 @@ core::RunSummary RunOne(const core::Scenario& s, std::uint64_t seed, bool pertur
 // What one recorded run contributes to the table, from the run record.
 core::RunSummary SummaryFromRecord(const record::RecordReader& reader, std::int64_t run_id) {
   const record::RunRow run = reader.Run(run_id);
-  if (!run.outcome) throw std::runtime_error("run " + std::to_string(run_id) + " of " + reader.path() + " has no outcome");
+  if (!run.outcome)
+    throw std::runtime_error("run " + std::to_string(run_id) + " of " + reader.path() + " has no outcome");
   core::RunSummary s;
   s.seed = run.seed;
   s.agents = run.agent_count;
@@ -202,7 +204,8 @@ int RunDistributedStudy(const Options& opt, const std::vector<core::Scenario>& c
       const std::string run = core::Hex16(o.run_id);
       const auto it = by_source.find(run);
       if (it == by_source.end()) {
-        std::cerr << "uavsim: error: montecarlo: run " << run << " (seed " << o.seed << ") is not in " << record << "\n";
+        std::cerr << "uavsim: error: montecarlo: run " << run << " (seed " << o.seed << ") is not in " << record
+                  << "\n";
         return 1;
       }
       core::RunSummary summary = SummaryFromRecord(reader, it->second);
@@ -238,7 +241,9 @@ int Run(const Options& opt) {
   }
   for (const std::string& m : modes) {
     if (m != kScenarioMode && !core::PresetConfig(m)) {
-      std::cerr << "uavsim: error: montecarlo: --modes: unknown mode '" << m << "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, scenario)\n";
+      std::cerr << "uavsim: error: montecarlo: --modes: unknown mode '" << m
+                << "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, "
+                   "scenario)\n";
       return 2;
     }
   }
@@ -305,8 +310,7 @@ int Run(const Options& opt) {
     std::cerr << "uavsim: error: montecarlo: a run failed: " << error << "\n";
     return 1;
   }
-  return PrintTable(opt, rows, results, "in-process on " + std::to_string(threads) + " threads",
-                    progress.ElapsedS());
+  return PrintTable(opt, rows, results, "in-process on " + std::to_string(threads) + " threads", progress.ElapsedS());
 }
 
 int PrintTable(const Options& opt, std::vector<TableRow>& rows,
@@ -314,8 +318,7 @@ int PrintTable(const Options& opt, std::vector<TableRow>& rows,
   for (std::size_t c = 0; c < rows.size(); ++c) rows[c].stats = core::Aggregate(results[c]);
   std::ostringstream header;
   header << "Monte Carlo: " << opt.runs << " runs per scenario and mode, seeds " << opt.seed << ".."
-         << opt.seed + opt.runs - 1 << (opt.no_perturb ? ", unperturbed" : ", perturbed initial states") << ", "
-         << how;
+         << opt.seed + opt.runs - 1 << (opt.no_perturb ? ", unperturbed" : ", perturbed initial states") << ", " << how;
   if (wall_s > 0.0) header << ", " << wall_s << " s wall";
   if (!opt.record.empty()) header << "; runs recorded in " << opt.record;
   header << "\n\n";
@@ -369,14 +372,17 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--modes", opt->modes,
-                  "Comma-separated: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, scenario (the file's own algorithm)")
+                  "Comma-separated: off, point, orca, interval-paper, interval-greedy, interval-free-heading, "
+                  "interval, scenario (the file's own algorithm)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
             const std::vector<std::string> modes = SplitModes(value);
             if (modes.empty()) return "--modes is empty";
             for (const std::string& m : modes) {
               if (m != kScenarioMode && !core::PresetConfig(m)) {
-                return "unknown mode '" + m + "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, scenario)";
+                return "unknown mode '" + m +
+                       "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, "
+                       "scenario)";
               }
             }
             return "";
@@ -387,11 +393,13 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
                 "Run in this process on all cores (default: distributed, an agent process per agent)");
   cmd->add_option("--jobs", opt->jobs, "Threads (default: all cores; at most 256)")->check(CLI::Range(0u, 256u));
   cmd->add_option("--markdown", opt->markdown, "Also write the table to this Markdown file");
-  cmd->add_option("--runs-csv", opt->runs_csv, "Also write one CSV line per run (seed, collisions, way-points, min clearance)");
+  cmd->add_option("--runs-csv", opt->runs_csv,
+                  "Also write one CSV line per run (seed, collisions, way-points, min clearance)");
   cmd->add_flag("--no-perturb", opt->no_perturb, "Do not perturb the initial states (noise only)");
   cmd->add_option("--record", opt->record, "Write every run into this SQLite run record (created or appended to)");
 #ifdef UAVSIM_WITH_DDS
-  cmd->add_option("--domain", opt->dds.domain_id, "Distributed: DDS domain id (default: from the pid, 1..99; the tests use 100..232)")
+  cmd->add_option("--domain", opt->dds.domain_id,
+                  "Distributed: DDS domain id (default: from the pid, 1..99; the tests use 100..232)")
       ->check(CLI::Range(0, 232));
   dds::AddSharedNodeOptions(*cmd, opt->dds.node);
   cmd->add_flag("-v", opt->dds.verbosity, "Distributed: more output from the processes (repeatable)");

@@ -1,8 +1,8 @@
 #include "cli/report_command.hpp"
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -85,7 +85,8 @@ std::optional<std::string> FindPython(const fs::path& script) {
 int Run(const Options& opt) {
   const std::optional<fs::path> script = FindScript();
   if (!script) {
-    std::cerr << "uavsim: error: report: cannot find " << kScript << " next to the uavsim binary or in the source tree\n";
+    std::cerr << "uavsim: error: report: cannot find " << kScript
+              << " next to the uavsim binary or in the source tree\n";
     return 1;
   }
   const std::optional<std::string> python = FindPython(*script);

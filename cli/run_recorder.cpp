@@ -56,9 +56,8 @@ void RunRecorder::Add(const core::StepRecord& rec) {
 
 void RunRecorder::Finish(const core::RunResult& result) {
   if (!tracker_ || tracker_->hash() != result.outcome.state_hash) {
-    throw std::logic_error("run record: the recorded states hash to " +
-                           HashHex(tracker_ ? tracker_->hash() : 0) + ", the run's state hash is " +
-                           HashHex(result.outcome.state_hash));
+    throw std::logic_error("run record: the recorded states hash to " + HashHex(tracker_ ? tracker_->hash() : 0) +
+                           ", the run's state hash is " + HashHex(result.outcome.state_hash));
   }
   writer_.EndRun(run_id_, result.outcome);
 }

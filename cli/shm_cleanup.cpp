@@ -73,7 +73,8 @@ std::vector<std::string> ShmCleaner::Clean(const std::vector<pid_t>& child_pids)
     } else if (StartsWith(n, "fast_datasharing_")) {
       ours = pids.count(DataSharingPid(n)) != 0;
     } else if (StartsWith(n, "fastrtps_")) {
-      const std::string segment = n.size() > 3 && n.compare(n.size() - 3, 3, "_el") == 0 ? n.substr(0, n.size() - 3) : n;
+      const std::string segment =
+          n.size() > 3 && n.compare(n.size() - 3, 3, "_el") == 0 ? n.substr(0, n.size() - 3) : n;
       ours = Unowned(dir_, segment);
     }
     std::error_code ec;

@@ -22,8 +22,8 @@ std::string FormatOutcomeDetails(const core::Scenario& scenario, const core::Out
   os << "collisions: " << o.collisions << "\n";
   for (const core::PairSeparation& p : o.pairs) {
     std::snprintf(line, sizeof line, "  %s-%s: min clearance %.2f m (centre distance %.2f m) at t=%.2f s%s\n",
-                  scenario.agents[p.agent_a].name.c_str(), scenario.agents[p.agent_b].name.c_str(),
-                  p.min_clearance_m, p.min_distance_m, p.time_s,
+                  scenario.agents[p.agent_a].name.c_str(), scenario.agents[p.agent_b].name.c_str(), p.min_clearance_m,
+                  p.min_distance_m, p.time_s,
                   p.collisions ? (" COLLIDED x" + std::to_string(p.collisions)).c_str() : "");
     os << line;
   }

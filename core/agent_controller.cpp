@@ -89,8 +89,7 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
   // The free-heading cones use the agent's velocity as it steers by it (its
   // speed along its flight direction): the obstacle's absolute velocity is
   // that plus [c], so only [c] widens it.
-  const Eigen::Vector3d va_flight =
-      spec_.speed_mps * FlightDirection(own.attitude_rad.y(), own.attitude_rad.z());
+  const Eigen::Vector3d va_flight = spec_.speed_mps * FlightDirection(own.attitude_rad.y(), own.attitude_rad.z());
   for (const Observed* o : order) {
     if (!o->state.IsActive()) continue;
     const double range = (o->state.position_enu_m - own.position_enu_m).norm();
@@ -111,9 +110,8 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
                                      spec_.radius_m + ac.safety_factor * rb, ac.orca_horizon_s, dt_s_));
       cone_index.push_back(out.decision.obstacles.size());
     } else if (c && avoid) {
-      const AvoidanceResult r =
-          EvaluateObstacle({m.relative_position_m, *c, m.radius_m}, {me.velocity_enu_mps, spec_.radius_m},
-                           algorithm_.avoidance);
+      const AvoidanceResult r = EvaluateObstacle({m.relative_position_m, *c, m.radius_m},
+                                                 {me.velocity_enu_mps, spec_.radius_m}, algorithm_.avoidance);
       d.threat = r.threat;
       d.conflict = r.conflict;
       d.head_on = r.head_on;
@@ -176,8 +174,8 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     if (binding && sol.velocity_mps.norm() > 1e-6) {
       // The new velocity is the guidance target (constant speed: its direction).
       const Eigen::Vector3d& v = sol.velocity_mps;
-      const double el = std::clamp(std::atan2(v.z(), Eigen::Vector2d(v.x(), v.y()).norm()),
-                                   -ac.max_elevation_rad, ac.max_elevation_rad);
+      const double el = std::clamp(std::atan2(v.z(), Eigen::Vector2d(v.x(), v.y()).norm()), -ac.max_elevation_rad,
+                                   ac.max_elevation_rad);
       steer_to(std::atan2(v.y(), v.x()), el);
     }
   } else if (free_heading && !cones.empty()) {
@@ -208,8 +206,8 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
   Eigen::Vector3d accel = PdCommand(e, prev_error_, algorithm_.control);
   if (capture_rate) {
     const ControlConfig& k = algorithm_.control;
-    accel.z() = std::clamp(k.capture_rate_gain_per_s * (*capture_rate - own.rates_radps.z()),
-                           -k.max_yaw_accel_radps2, k.max_yaw_accel_radps2);
+    accel.z() = std::clamp(k.capture_rate_gain_per_s * (*capture_rate - own.rates_radps.z()), -k.max_yaw_accel_radps2,
+                           k.max_yaw_accel_radps2);
   }
   prev_error_ = e;
   out.decision.heading_error_rad = e.y();
@@ -221,8 +219,7 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     AddProcessNoise(out.next, spec_.speed_mps, algorithm_.process_noise, process_rng_);  // Eq. 19's w_k
   }
   const Eigen::Vector3d& wp = spec_.waypoints_enu_m[own.waypoint_index];
-  if (SegmentPointDistance(own.position_enu_m, out.next.position_enu_m, wp) <=
-      spec_.radius_m + waypoint_tolerance_m_) {
+  if (SegmentPointDistance(own.position_enu_m, out.next.position_enu_m, wp) <= spec_.radius_m + waypoint_tolerance_m_) {
     ++out.next.waypoint_index;
     if (out.next.waypoint_index >= spec_.waypoints_enu_m.size()) out.next.status = AgentStatus::kArrived;
   }

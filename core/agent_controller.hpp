@@ -43,9 +43,9 @@ struct ObstacleDecision {
 };
 
 struct Decision {
-  bool avoiding = false;             // at least one conflict drove the command
-  double heading_error_rad = 0.0;    // commanded heading change (ENU yaw sense)
-  double elevation_error_rad = 0.0;  // commanded flight-path angle change
+  bool avoiding = false;                                       // at least one conflict drove the command
+  double heading_error_rad = 0.0;                              // commanded heading change (ENU yaw sense)
+  double elevation_error_rad = 0.0;                            // commanded flight-path angle change
   Eigen::Vector3d accel_cmd_radps2 = Eigen::Vector3d::Zero();  // roll, pitch, yaw
   std::vector<ObstacleDecision> obstacles;
 };
@@ -58,8 +58,8 @@ struct StepOutput {
 class AgentController {
  public:
   // `spec` and `algorithm` are fixed for the run; `seed` is the run seed.
-  AgentController(std::uint32_t id, AgentSpec spec, AlgorithmConfig algorithm, double dt_s,
-                  double waypoint_tolerance_m, std::uint64_t seed);
+  AgentController(std::uint32_t id, AgentSpec spec, AlgorithmConfig algorithm, double dt_s, double waypoint_tolerance_m,
+                  std::uint64_t seed);
 
   // One step. `own` must be this agent's state (id matches) and active;
   // `others` must not contain this agent. Throws std::invalid_argument on a

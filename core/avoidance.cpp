@@ -68,9 +68,7 @@ AvoidanceResult EvaluateLiteral(const IVec3& s, const IVec3& c, const IVec3& va,
 
 }  // namespace
 
-Interval TimeToClosestApproach(const IVec3& s, const IVec3& c) {
-  return -Dot(s, c) / SquaredNorm(c);
-}
+Interval TimeToClosestApproach(const IVec3& s, const IVec3& c) { return -Dot(s, c) / SquaredNorm(c); }
 
 IVec3 MissVector(const IVec3& s, const IVec3& c) {
   // c x (S x c) = S (c.c) - c (S.c), written per component so that each
@@ -141,8 +139,7 @@ bool UsableSet(const IVec3& u, double yaw_rad, double pitch_rad) {
   return !a.heading_rad.IsEmpty() && a.heading_rad.Width() < kTwoPi && a.elevation_rad.IsBounded();
 }
 
-AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& own,
-                                 const AvoidanceConfig& config) {
+AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& own, const AvoidanceConfig& config) {
   const bool point = config.mode == AvoidanceMode::kPoint;
   const IVec3 s = point ? Collapse(obstacle.relative_position_m) : obstacle.relative_position_m;
   const IVec3 c = point ? Collapse(obstacle.relative_velocity_mps) : obstacle.relative_velocity_mps;

@@ -15,9 +15,9 @@
 namespace uavsim::core {
 
 struct ObstacleInput {
-  IVec3 relative_position_m;   // [S]
-  IVec3 relative_velocity_mps; // [c]
-  Interval radius_m;           // [r_b]
+  IVec3 relative_position_m;    // [S]
+  IVec3 relative_velocity_mps;  // [c]
+  Interval radius_m;            // [r_b]
 };
 
 struct OwnInput {
@@ -26,15 +26,15 @@ struct OwnInput {
 };
 
 struct AvoidanceResult {
-  Interval tau_s;            // Eq. 5
-  IVec3 miss_m;              // Eq. 4 (MissForm: cross product, or S + c tau)
-  Interval r_safe_m;         // Eq. 6
-  Interval r_res_m;          // Eq. 7
-  bool threat = false;       // trigger on tau
-  bool conflict = false;     // threat and sup r_res > 0 and tau within horizon
-  bool head_on = false;      // symmetry breaking used
-  IVec3 correction_m;        // [r_vsa], Eq. 10
-  IVec3 avoidance_m;         // [U], Eq. 11 (meaningful if conflict)
+  Interval tau_s;         // Eq. 5
+  IVec3 miss_m;           // Eq. 4 (MissForm: cross product, or S + c tau)
+  Interval r_safe_m;      // Eq. 6
+  Interval r_res_m;       // Eq. 7
+  bool threat = false;    // trigger on tau
+  bool conflict = false;  // threat and sup r_res > 0 and tau within horizon
+  bool head_on = false;   // symmetry breaking used
+  IVec3 correction_m;     // [r_vsa], Eq. 10
+  IVec3 avoidance_m;      // [U], Eq. 11 (meaningful if conflict)
 };
 
 // Eq. 5 alone: -(S.c)/(c.c).
@@ -60,7 +60,6 @@ bool UsableSet(const IVec3& u, double yaw_rad, double pitch_rad);
 
 // Evaluates one obstacle. `mode` must be kPoint or kInterval; in kPoint mode
 // every box is first collapsed to its midpoint.
-AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& own,
-                                 const AvoidanceConfig& config);
+AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& own, const AvoidanceConfig& config);
 
 }  // namespace uavsim::core

@@ -2,7 +2,9 @@
 
 namespace uavsim::core {
 
-std::vector<std::string> PresetNames() { return {"off", "point", "orca", "interval-paper", "interval-greedy", "interval-free-heading", "interval"}; }
+std::vector<std::string> PresetNames() {
+  return {"off", "point", "orca", "interval-paper", "interval-greedy", "interval-free-heading", "interval"};
+}
 
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
   AlgorithmConfig c;  // the project defaults are the "interval" preset
@@ -79,15 +81,9 @@ const char* ToString(ThreatTrigger t) {
   }
   return "?";
 }
-const char* ToString(IntersectionSpace s) {
-  return s == IntersectionSpace::kVector ? "vector" : "angle";
-}
-const char* ToString(EmptyIntersectionPolicy p) {
-  return p == EmptyIntersectionPolicy::kStop ? "stop" : "skip";
-}
-const char* ToString(CorrectionForm c) {
-  return c == CorrectionForm::kLiteral ? "literal" : "conservative";
-}
+const char* ToString(IntersectionSpace s) { return s == IntersectionSpace::kVector ? "vector" : "angle"; }
+const char* ToString(EmptyIntersectionPolicy p) { return p == EmptyIntersectionPolicy::kStop ? "stop" : "skip"; }
+const char* ToString(CorrectionForm c) { return c == CorrectionForm::kLiteral ? "literal" : "conservative"; }
 const char* ToString(MissForm f) { return f == MissForm::kCrossProduct ? "cross-product" : "sum"; }
 const char* ToString(NegativeTau t) { return t == NegativeTau::kClip ? "clip" : "keep"; }
 const char* ToString(UnusableSet u) { return u == UnusableSet::kDiscard ? "discard" : "whole-circle"; }

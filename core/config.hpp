@@ -14,25 +14,25 @@ namespace uavsim::core {
 
 // Table II of the paper.
 struct SensorConfig {
-  double range_m = 250.0;                  // sensor range (camera and range-finder)
-  double camera_sigma_rad = 5.208e-5;      // azimuth, elevation and angular width
-  double range_sigma_m = 0.5;              // range-finder (OpenMAS used 0.1)
-  double airspeed_sigma_mps = 0.5;         // own velocity measurement, per axis
-  double position_sigma_m = 0.5;           // own position measurement, per axis
-  double confidence_k = 3.0;               // interval = measurement +- k sigma
+  double range_m = 250.0;              // sensor range (camera and range-finder)
+  double camera_sigma_rad = 5.208e-5;  // azimuth, elevation and angular width
+  double range_sigma_m = 0.5;          // range-finder (OpenMAS used 0.1)
+  double airspeed_sigma_mps = 0.5;     // own velocity measurement, per axis
+  double position_sigma_m = 0.5;       // own position measurement, per axis
+  double confidence_k = 3.0;           // interval = measurement +- k sigma
 };
 
 enum class VelocityEstimatorMode {
-  kPaperDifference,  // Eq. 3: ([S_k] - [S_{k-1}]) / dt
+  kPaperDifference,     // Eq. 3: ([S_k] - [S_{k-1}]) / dt
   kMidpointDifference,  // ([S_k] - mid[S_{k-1}]) / dt: a narrower reading of Eq. 3
-  kSetMembership,    // window difference, inflated by the acceleration bound,
-                     // intersected with the propagated previous estimate
+  kSetMembership,       // window difference, inflated by the acceleration bound,
+                        // intersected with the propagated previous estimate
 };
 
 struct EstimatorConfig {
   VelocityEstimatorMode mode = VelocityEstimatorMode::kSetMembership;
-  int window_samples = 8;               // m: difference over m steps (set-membership)
-  double rel_accel_bound_mps2 = 1.0;    // bound on the relative acceleration, per axis
+  int window_samples = 8;             // m: difference over m steps (set-membership)
+  double rel_accel_bound_mps2 = 1.0;  // bound on the relative acceleration, per axis
 };
 
 enum class AvoidanceMode {
@@ -68,9 +68,9 @@ enum class WaypointCapture {
                 // is inside the reachable turn circle (core/guidance.hpp)
 };
 
-enum class ThreatTrigger { kSup, kMid, kInf };               // tau >= 0 tested on
-enum class IntersectionSpace { kVector, kAngle };             // Algorithm 1 space
-enum class EmptyIntersectionPolicy { kStop, kSkip };          // paper: stop; OpenMAS: skip
+enum class ThreatTrigger { kSup, kMid, kInf };        // tau >= 0 tested on
+enum class IntersectionSpace { kVector, kAngle };     // Algorithm 1 space
+enum class EmptyIntersectionPolicy { kStop, kSkip };  // paper: stop; OpenMAS: skip
 enum class CorrectionForm {
   kLiteral,       // Eq. 10 evaluated in interval arithmetic as written
   kConservative,  // direction from the midpoint miss vector, magnitude sup r_res
@@ -114,8 +114,8 @@ struct AvoidanceConfig {
   MultiObstacleResolution resolution = MultiObstacleResolution::kGreedyIntersection;
   // Free-heading resolution (core/free_heading.hpp).
   Responsibility responsibility = Responsibility::kReciprocal;
-  double cone_horizon_s = 10.0;        // conflicts further ahead are free
-  double heading_step_rad = 0.0872664625997164788;  // candidate grid (5 deg)
+  double cone_horizon_s = 10.0;                      // conflicts further ahead are free
+  double heading_step_rad = 0.0872664625997164788;   // candidate grid (5 deg)
   double elevation_step_rad = 0.174532925199432958;  // candidate grid (10 deg)
   double max_elevation_rad = 0.523598775598298873;   // |candidate path angle| (30 deg)
   TurnModel turn_model = TurnModel::kAccelLimited;

@@ -11,7 +11,6 @@ namespace uavsim::core {
 
 // e and prev_e: (pitch, yaw) errors this step and last step. Returns the
 // commanded (roll, pitch, yaw) angular accelerations after saturation.
-Eigen::Vector3d PdCommand(const Eigen::Vector2d& e, const Eigen::Vector2d& prev_e,
-                          const ControlConfig& config);
+Eigen::Vector3d PdCommand(const Eigen::Vector2d& e, const Eigen::Vector2d& prev_e, const ControlConfig& config);
 
 }  // namespace uavsim::core

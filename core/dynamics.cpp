@@ -17,16 +17,16 @@ Eigen::Vector3d FlightDirection(double pitch_rad, double yaw_rad) {
   return {cp * std::cos(yaw_rad), cp * std::sin(yaw_rad), std::sin(pitch_rad)};
 }
 
-AgentState Integrate(const AgentState& s, const Eigen::Vector3d& accel_cmd_radps2, double speed_mps,
-                     double dt_s, const ControlConfig& config) {
+AgentState Integrate(const AgentState& s, const Eigen::Vector3d& accel_cmd_radps2, double speed_mps, double dt_s,
+                     const ControlConfig& config) {
   AgentState n = s;
   // Forward Euler for the position (velocity of step k); the rates are
   // integrated first and the attitude with the new rates (semi-implicit), so
   // a command acts within the step it is given.
   n.position_enu_m = s.position_enu_m + s.velocity_enu_mps * dt_s;
   for (int i = 0; i < 3; ++i) {
-    n.rates_radps[i] = std::clamp(s.rates_radps[i] + accel_cmd_radps2[i] * dt_s, -config.max_rate_radps,
-                                  config.max_rate_radps);
+    n.rates_radps[i] =
+        std::clamp(s.rates_radps[i] + accel_cmd_radps2[i] * dt_s, -config.max_rate_radps, config.max_rate_radps);
   }
   n.attitude_rad = s.attitude_rad + n.rates_radps * dt_s;
   if (std::fabs(n.attitude_rad.y()) > config.max_pitch_rad) {

@@ -16,8 +16,8 @@ namespace uavsim::core {
 // The unit flight direction for pitch and yaw.
 Eigen::Vector3d FlightDirection(double pitch_rad, double yaw_rad);
 
-AgentState Integrate(const AgentState& s, const Eigen::Vector3d& accel_cmd_radps2, double speed_mps,
-                     double dt_s, const ControlConfig& config);
+AgentState Integrate(const AgentState& s, const Eigen::Vector3d& accel_cmd_radps2, double speed_mps, double dt_s,
+                     const ControlConfig& config);
 
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double a);

@@ -89,9 +89,8 @@ double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& ow
 }
 
 FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
-                                    const std::vector<CandidateOffset>& grid,
-                                    const Eigen::Vector3d& own_velocity_mps, double speed_mps,
-                                    double preferred_yaw_rad, double preferred_path_angle_rad,
+                                    const std::vector<CandidateOffset>& grid, const Eigen::Vector3d& own_velocity_mps,
+                                    double speed_mps, double preferred_yaw_rad, double preferred_path_angle_rad,
                                     const AvoidanceConfig& config, const TurnLimits& limits) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double horizon = config.cone_horizon_s;

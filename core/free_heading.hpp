@@ -30,12 +30,12 @@
 namespace uavsim::core {
 
 struct ConeObstacle {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();   // mid [S]
-  double position_radius_m = 0.0;                         // |rad [S]|
-  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero(); // mid [v_b], absolute
-  double velocity_radius_mps = 0.0;                       // |rad [v_b]| (+ own part)
-  double safe_radius_m = 0.0;                             // sup r_safe (Eq. 6)
-  double share = 1.0;                                     // responsibility in (0, 1]
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // mid [S]
+  double position_radius_m = 0.0;                          // |rad [S]|
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  // mid [v_b], absolute
+  double velocity_radius_mps = 0.0;                        // |rad [v_b]| (+ own part)
+  double safe_radius_m = 0.0;                              // sup r_safe (Eq. 6)
+  double share = 1.0;                                      // responsibility in (0, 1]
 };
 
 // One candidate: offsets from the preferred direction, in preference order.
@@ -64,9 +64,9 @@ struct TurnLimits {
 };
 
 struct FreeHeadingResult {
-  bool preferred_free = true;   // the preferred direction conflicts with none
-  bool blocked = false;         // no candidate is free: the latest first conflict won
-  double yaw_rad = 0.0;         // chosen direction
+  bool preferred_free = true;  // the preferred direction conflicts with none
+  bool blocked = false;        // no candidate is free: the latest first conflict won
+  double yaw_rad = 0.0;        // chosen direction
   double path_angle_rad = 0.0;
   double first_conflict_s = std::numeric_limits<double>::infinity();  // of the chosen
   std::vector<std::size_t> blocking;  // obstacles (indices) in conflict with the preferred
@@ -76,9 +76,8 @@ struct FreeHeadingResult {
 // `own_velocity_mps`: the agent's current velocity; `speed_mps`: its
 // constant speed.
 FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
-                                    const std::vector<CandidateOffset>& grid,
-                                    const Eigen::Vector3d& own_velocity_mps, double speed_mps,
-                                    double preferred_yaw_rad, double preferred_path_angle_rad,
+                                    const std::vector<CandidateOffset>& grid, const Eigen::Vector3d& own_velocity_mps,
+                                    double speed_mps, double preferred_yaw_rad, double preferred_path_angle_rad,
                                     const AvoidanceConfig& config, const TurnLimits& limits = {});
 
 }  // namespace uavsim::core

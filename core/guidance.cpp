@@ -13,7 +13,7 @@ GuidanceError WaypointError(const Eigen::Vector3d& to_target_m, const Eigen::Vec
     const double cross = v_h.x() * s_h.y() - v_h.y() * s_h.x();
     e.heading_rad = std::atan2(cross, v_h.dot(s_h));
   }
-  const double target_elevation = std::atan2(to_target_m.z(), s_h.norm());      // Eq. 13
+  const double target_elevation = std::atan2(to_target_m.z(), s_h.norm());  // Eq. 13
   const double flight_path_angle = std::atan2(velocity_mps.z(), v_h.norm());
   e.elevation_rad = target_elevation - flight_path_angle;
   return e;
@@ -29,7 +29,7 @@ std::optional<double> CaptureYawRate(const Eigen::Vector3d& to_target_m, const E
   if (speed < 1e-9 || d < 1e-9 || !(w > 0.0)) return std::nullopt;
   if (d > config.capture_radius_turns * speed / config.max_rate_radps) return std::nullopt;
   const double e = std::atan2(v_h.x() * s_h.y() - v_h.y() * s_h.x(), v_h.dot(s_h));
-  const double arc_rate = 2.0 * speed * std::sin(e) / d;  // the arc through the way-point
+  const double arc_rate = 2.0 * speed * std::sin(e) / d;   // the arc through the way-point
   if (std::fabs(arc_rate) > w) return 0.0;                 // inside the turn circle
   if (std::fabs(e) > kHalfPi) return std::copysign(w, e);  // behind: turn toward it
   return arc_rate;

@@ -91,19 +91,49 @@ inline double Upper(double r, int err) { return err == 0 || err == -1 ? r : Next
 
 struct OutwardUlp {
   void init() {}
-  template <class U> double conv_down(const U& v) { return static_cast<double>(v); }
-  template <class U> double conv_up(const U& v) { return static_cast<double>(v); }
-  double add_down(double x, double y) { const double r = x + y; return Lower(r, AddError(x, y, r)); }
-  double add_up(double x, double y) { const double r = x + y; return Upper(r, AddError(x, y, r)); }
+  template <class U>
+  double conv_down(const U& v) {
+    return static_cast<double>(v);
+  }
+  template <class U>
+  double conv_up(const U& v) {
+    return static_cast<double>(v);
+  }
+  double add_down(double x, double y) {
+    const double r = x + y;
+    return Lower(r, AddError(x, y, r));
+  }
+  double add_up(double x, double y) {
+    const double r = x + y;
+    return Upper(r, AddError(x, y, r));
+  }
   double sub_down(double x, double y) { return add_down(x, -y); }
   double sub_up(double x, double y) { return add_up(x, -y); }
-  double mul_down(double x, double y) { const double r = x * y; return Lower(r, MulError(x, y, r)); }
-  double mul_up(double x, double y) { const double r = x * y; return Upper(r, MulError(x, y, r)); }
-  double div_down(double x, double y) { const double q = x / y; return Lower(q, DivError(x, y, q)); }
-  double div_up(double x, double y) { const double q = x / y; return Upper(q, DivError(x, y, q)); }
+  double mul_down(double x, double y) {
+    const double r = x * y;
+    return Lower(r, MulError(x, y, r));
+  }
+  double mul_up(double x, double y) {
+    const double r = x * y;
+    return Upper(r, MulError(x, y, r));
+  }
+  double div_down(double x, double y) {
+    const double q = x / y;
+    return Lower(q, DivError(x, y, q));
+  }
+  double div_up(double x, double y) {
+    const double q = x / y;
+    return Upper(q, DivError(x, y, q));
+  }
   double median(double x, double y) { return (x + y) / 2; }
-  double sqrt_down(double x) { const double r = std::sqrt(x); return std::max(0.0, Lower(r, SqrtError(x, r))); }
-  double sqrt_up(double x) { const double r = std::sqrt(x); return Upper(r, SqrtError(x, r)); }
+  double sqrt_down(double x) {
+    const double r = std::sqrt(x);
+    return std::max(0.0, Lower(r, SqrtError(x, r)));
+  }
+  double sqrt_up(double x) {
+    const double r = std::sqrt(x);
+    return Upper(r, SqrtError(x, r));
+  }
   double int_down(double x) { return std::floor(x); }
   double int_up(double x) { return std::ceil(x); }
 };
@@ -116,9 +146,7 @@ constexpr double kPi = 3.14159265358979323846;
 Boost ToBoost(const Interval& x) { return Boost(x.lo(), x.hi(), true); }
 
 // Two ulps outward: covers the < 1 ulp error of glibc's libm functions.
-double Down(double v) {
-  return NextDown(NextDown(v));
-}
+double Down(double v) { return NextDown(NextDown(v)); }
 double Up(double v) { return NextUp(NextUp(v)); }
 
 }  // namespace
@@ -164,9 +192,7 @@ Interval Interval::Around(double mid, double radius) {
   return Interval(mid) + Interval(-radius, radius);
 }
 
-bool Interval::IsBounded() const {
-  return !IsEmpty() && std::isfinite(lo_) && std::isfinite(hi_);
-}
+bool Interval::IsBounded() const { return !IsEmpty() && std::isfinite(lo_) && std::isfinite(hi_); }
 
 bool Interval::Contains(const Interval& other) const {
   if (other.IsEmpty()) return true;
@@ -321,8 +347,8 @@ Interval Atan2(const Interval& y, const Interval& x) {
   // +pi; std::atan2(-0.0, x < 0) would give -pi and lose the true value.
   const double ylo = y.lo() == 0.0 ? 0.0 : y.lo();
   const double yhi = y.hi() == 0.0 ? 0.0 : y.hi();
-  const double c[4] = {std::atan2(ylo, x.lo()), std::atan2(ylo, x.hi()),
-                       std::atan2(yhi, x.lo()), std::atan2(yhi, x.hi())};
+  const double c[4] = {std::atan2(ylo, x.lo()), std::atan2(ylo, x.hi()), std::atan2(yhi, x.lo()),
+                       std::atan2(yhi, x.hi())};
   const double lo = *std::min_element(c, c + 4);
   const double hi = *std::max_element(c, c + 4);
   return MakeUnchecked(Down(lo), Up(hi));

@@ -5,8 +5,7 @@
 namespace uavsim::core {
 
 IVec3 IVec3::Around(const Eigen::Vector3d& p, double radius) {
-  return {Interval::Around(p.x(), radius), Interval::Around(p.y(), radius),
-          Interval::Around(p.z(), radius)};
+  return {Interval::Around(p.x(), radius), Interval::Around(p.y(), radius), Interval::Around(p.z(), radius)};
 }
 
 double IVec3::MaxWidth() const { return std::max({x.Width(), y.Width(), z.Width()}); }
@@ -35,9 +34,7 @@ Interval Norm(const IVec3& a) {
 
 IVec3 Unit(const IVec3& a) { return a / Norm(a); }
 
-IVec3 Hull(const IVec3& a, const IVec3& b) {
-  return {Hull(a.x, b.x), Hull(a.y, b.y), Hull(a.z, b.z)};
-}
+IVec3 Hull(const IVec3& a, const IVec3& b) { return {Hull(a.x, b.x), Hull(a.y, b.y), Hull(a.z, b.z)}; }
 
 IVec3 Intersect(const IVec3& a, const IVec3& b) {
   return {Intersect(a.x, b.x), Intersect(a.y, b.y), Intersect(a.z, b.z)};

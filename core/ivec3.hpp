@@ -23,9 +23,7 @@ struct IVec3 {
 
   bool IsEmpty() const { return x.IsEmpty() || y.IsEmpty() || z.IsEmpty(); }
   bool IsBounded() const { return x.IsBounded() && y.IsBounded() && z.IsBounded(); }
-  bool Contains(const Eigen::Vector3d& p) const {
-    return x.Contains(p.x()) && y.Contains(p.y()) && z.Contains(p.z());
-  }
+  bool Contains(const Eigen::Vector3d& p) const { return x.Contains(p.x()) && y.Contains(p.y()) && z.Contains(p.z()); }
   // Component-wise midpoint. Throws std::logic_error on an empty box.
   Eigen::Vector3d Mid() const { return {x.Mid(), y.Mid(), z.Mid()}; }
   // Largest component width.

@@ -27,10 +27,10 @@
 namespace uavsim::core {
 
 struct LossDeadlineConfig {
-  double floor_s = 1.5;             // deadline while steps are fast; > 0
-  double factor = 10.0;             // times the slowest recent step; >= 1
-  double ceiling_s = 60.0;          // never longer; >= floor_s
-  std::size_t window_steps = 64;    // how many recent steps count; >= 1
+  double floor_s = 1.5;           // deadline while steps are fast; > 0
+  double factor = 10.0;           // times the slowest recent step; >= 1
+  double ceiling_s = 60.0;        // never longer; >= floor_s
+  std::size_t window_steps = 64;  // how many recent steps count; >= 1
 };
 
 class LossDeadline {
@@ -49,7 +49,7 @@ class LossDeadline {
 
  private:
   LossDeadlineConfig config_;
-  std::vector<double> window_;   // ring buffer of the last window_steps latencies
+  std::vector<double> window_;  // ring buffer of the last window_steps latencies
   std::size_t next_ = 0;
   double slowest_s_ = 0.0;
 };

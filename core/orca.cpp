@@ -35,13 +35,17 @@ bool Lp1(const std::vector<OrcaPlane>& planes, std::size_t count, const Line& li
       continue;
     }
     const double t = num / den;
-    if (den > 0.0) t_left = std::max(t_left, t);
-    else t_right = std::min(t_right, t);
+    if (den > 0.0)
+      t_left = std::max(t_left, t);
+    else
+      t_right = std::min(t_right, t);
     if (t_left > t_right) return false;
   }
   double t;
-  if (direction_opt) t = opt.dot(line.direction) > 0.0 ? t_right : t_left;
-  else t = std::clamp((opt - line.point).dot(line.direction), t_left, t_right);
+  if (direction_opt)
+    t = opt.dot(line.direction) > 0.0 ? t_right : t_left;
+  else
+    t = std::clamp((opt - line.point).dot(line.direction), t_left, t_right);
   result = line.point + t * line.direction;
   return true;
 }
@@ -71,8 +75,8 @@ bool Lp2(const std::vector<OrcaPlane>& planes, std::size_t i, double radius, con
     Line line;
     line.direction = cross.normalized();
     const Eigen::Vector3d in_plane = line.direction.cross(pi.normal);
-    line.point = pi.point + ((planes[j].point - pi.point).dot(planes[j].normal) / in_plane.dot(planes[j].normal)) *
-                                in_plane;
+    line.point =
+        pi.point + ((planes[j].point - pi.point).dot(planes[j].normal) / in_plane.dot(planes[j].normal)) * in_plane;
     if (!Lp1(planes, j, line, radius, opt, direction_opt, result)) return false;
   }
   return true;
@@ -81,9 +85,12 @@ bool Lp2(const std::vector<OrcaPlane>& planes, std::size_t i, double radius, con
 // Returns planes.size() on success, else the index of the plane that failed.
 std::size_t Lp3(const std::vector<OrcaPlane>& planes, double radius, const Eigen::Vector3d& opt, bool direction_opt,
                 Eigen::Vector3d& result) {
-  if (direction_opt) result = opt * radius;  // opt is a unit direction here
-  else if (opt.squaredNorm() > radius * radius) result = opt.normalized() * radius;
-  else result = opt;
+  if (direction_opt)
+    result = opt * radius;  // opt is a unit direction here
+  else if (opt.squaredNorm() > radius * radius)
+    result = opt.normalized() * radius;
+  else
+    result = opt;
   for (std::size_t i = 0; i < planes.size(); ++i) {
     if ((planes[i].point - result).dot(planes[i].normal) > 0.0) {
       const Eigen::Vector3d keep = result;
@@ -112,9 +119,9 @@ void Lp4(const std::vector<OrcaPlane>& planes, std::size_t begin, double radius,
         p.point = 0.5 * (planes[i].point + planes[j].point);
       } else {
         const Eigen::Vector3d in_plane = cross.cross(planes[i].normal);
-        p.point = planes[i].point +
-                  ((planes[j].point - planes[i].point).dot(planes[j].normal) / in_plane.dot(planes[j].normal)) *
-                      in_plane;
+        p.point =
+            planes[i].point +
+            ((planes[j].point - planes[i].point).dot(planes[j].normal) / in_plane.dot(planes[j].normal)) * in_plane;
       }
       const Eigen::Vector3d n = planes[j].normal - planes[i].normal;
       if (n.squaredNorm() < kEps) continue;

@@ -20,8 +20,8 @@
 namespace uavsim::core {
 
 struct OrcaPlane {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // v_A + u/2
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); // unit; feasible side (v - point).n >= 0
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    // v_A + u/2
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // unit; feasible side (v - point).n >= 0
 };
 
 // The ORCA half-space of agent A for neighbour B. `relative_position_m` is

@@ -18,9 +18,9 @@
 namespace uavsim::core {
 
 struct AvoidanceSet {
-  std::size_t source = 0;   // caller's index (e.g. into the obstacle list)
-  double priority = 0.0;    // mid(1 / |[S]|)
-  IVec3 avoidance_m;        // [U]
+  std::size_t source = 0;  // caller's index (e.g. into the obstacle list)
+  double priority = 0.0;   // mid(1 / |[S]|)
+  IVec3 avoidance_m;       // [U]
 };
 
 struct Resolution {

@@ -27,8 +27,8 @@ const char* ToString(EndReason r) {
   return "?";
 }
 
-SegmentApproach ClosestApproach(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
-                                const Eigen::Vector3d& b0, const Eigen::Vector3d& b1) {
+SegmentApproach ClosestApproach(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
+                                const Eigen::Vector3d& b1) {
   // Relative motion is linear: d(s) = d0 + s (d1 - d0), s in [0, 1].
   const Eigen::Vector3d d0 = b0 - a0;
   const Eigen::Vector3d dd = (b1 - a1) - d0;

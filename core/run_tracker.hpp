@@ -29,16 +29,16 @@ struct Event {
   std::uint64_t step = 0;  // the event happened on the segment step -> step+1
   double time_s = 0.0;     // time of the event (interpolated on the segment)
   std::uint32_t agent_a = 0;
-  std::uint32_t agent_b = 0;   // collisions only
-  std::uint32_t index = 0;     // way-point index
-  double distance_m = 0.0;     // centre distance at the event
+  std::uint32_t agent_b = 0;  // collisions only
+  std::uint32_t index = 0;    // way-point index
+  double distance_m = 0.0;    // centre distance at the event
 };
 
 struct PairSeparation {
   std::uint32_t agent_a = 0, agent_b = 0;
-  double min_distance_m = 1e300;  // centre distance (on segments)
-  double min_clearance_m = 1e300; // centre distance - r_a - r_b
-  double time_s = 0.0;            // when the minimum happened
+  double min_distance_m = 1e300;   // centre distance (on segments)
+  double min_clearance_m = 1e300;  // centre distance - r_a - r_b
+  double time_s = 0.0;             // when the minimum happened
   std::uint32_t collisions = 0;
 };
 
@@ -78,8 +78,8 @@ struct SegmentApproach {
   double distance_m;
   double fraction;
 };
-SegmentApproach ClosestApproach(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
-                                const Eigen::Vector3d& b0, const Eigen::Vector3d& b1);
+SegmentApproach ClosestApproach(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
+                                const Eigen::Vector3d& b1);
 
 // FNV-1a over the bit patterns of each state (id order), step after step.
 class StateHasher {
@@ -107,8 +107,7 @@ class RunTracker {
 
   // Separations at step k (centre distance, clearance) for every pair of
   // agents active at k, in (a, b) order with a < b.
-  static std::vector<PairSeparation> Separations(const Scenario& scenario,
-                                                 const std::vector<AgentState>& at_k);
+  static std::vector<PairSeparation> Separations(const Scenario& scenario, const std::vector<AgentState>& at_k);
 
   std::uint64_t hash() const { return hasher_.value(); }
   const std::vector<Event>& events() const { return events_; }

@@ -25,9 +25,7 @@ constexpr double kMaxSteps = 1e8;
 
 }  // namespace
 
-std::uint64_t Scenario::StepCount() const {
-  return static_cast<std::uint64_t>(std::ceil(duration_s / dt_s - 1e-9));
-}
+std::uint64_t Scenario::StepCount() const { return static_cast<std::uint64_t>(std::ceil(duration_s / dt_s - 1e-9)); }
 
 std::vector<ScenarioIssue> ValidateScenario(const Scenario& s) {
   std::vector<ScenarioIssue> out;
@@ -51,7 +49,8 @@ std::vector<ScenarioIssue> ValidateScenario(const Scenario& s) {
     if (a.name.empty()) add(p + ".name", "must not be empty");
     if (!names.insert(a.name).second) add(p + ".name", "duplicate agent name '" + a.name + "'");
     if (!(a.radius_m > 0.0) || !std::isfinite(a.radius_m)) add(p + ".radius_m", "must be > 0, got " + Num(a.radius_m));
-    if (!(a.speed_mps > 0.0) || !std::isfinite(a.speed_mps)) add(p + ".speed_mps", "must be > 0, got " + Num(a.speed_mps));
+    if (!(a.speed_mps > 0.0) || !std::isfinite(a.speed_mps))
+      add(p + ".speed_mps", "must be > 0, got " + Num(a.speed_mps));
     if (!Finite(a.position_enu_m)) add(p + ".position_enu_m", "must be finite");
     if (!Finite(a.velocity_enu_mps)) {
       add(p + ".velocity_enu_mps", "must be finite");
@@ -66,8 +65,8 @@ std::vector<ScenarioIssue> ValidateScenario(const Scenario& s) {
         add(wp, "must be finite");
       } else if (w == 0 && Finite(a.position_enu_m) &&
                  (a.waypoints_enu_m[w] - a.position_enu_m).norm() <= a.radius_m + s.waypoint_tolerance_m) {
-        add(wp, "lies inside the start sphere (distance " +
-                    Num((a.waypoints_enu_m[w] - a.position_enu_m).norm()) + " m <= radius + tolerance)");
+        add(wp, "lies inside the start sphere (distance " + Num((a.waypoints_enu_m[w] - a.position_enu_m).norm()) +
+                    " m <= radius + tolerance)");
       }
     }
     for (std::size_t j = 0; j < i; ++j) {
@@ -75,8 +74,8 @@ std::vector<ScenarioIssue> ValidateScenario(const Scenario& s) {
       if (!Finite(a.position_enu_m) || !Finite(b.position_enu_m)) continue;
       const double d = (a.position_enu_m - b.position_enu_m).norm();
       if (d <= a.radius_m + b.radius_m) {
-        add(p + ".position_enu_m", "starts inside agents[" + std::to_string(j) + "] (centre distance " +
-                                       Num(d) + " m <= sum of radii)");
+        add(p + ".position_enu_m",
+            "starts inside agents[" + std::to_string(j) + "] (centre distance " + Num(d) + " m <= sum of radii)");
       }
     }
   }

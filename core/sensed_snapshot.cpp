@@ -17,8 +17,7 @@ std::vector<SensedAgent> SensedSnapshot(const std::vector<AgentState>& at_k) {
   return out;
 }
 
-std::vector<AgentState> StatesFromSensed(const std::vector<SensedAgent>& sensed, std::size_t n,
-                                         const AgentState& own) {
+std::vector<AgentState> StatesFromSensed(const std::vector<SensedAgent>& sensed, std::size_t n, const AgentState& own) {
   if (own.id >= n) {
     throw std::invalid_argument("StatesFromSensed: own id " + std::to_string(own.id) + " >= agent count " +
                                 std::to_string(n));

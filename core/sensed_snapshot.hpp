@@ -34,7 +34,6 @@ struct SensedAgent {
 
 std::vector<SensedAgent> SensedSnapshot(const std::vector<AgentState>& at_k);
 
-std::vector<AgentState> StatesFromSensed(const std::vector<SensedAgent>& sensed, std::size_t n,
-                                         const AgentState& own);
+std::vector<AgentState> StatesFromSensed(const std::vector<SensedAgent>& sensed, std::size_t n, const AgentState& own);
 
 }  // namespace uavsim::core

@@ -10,11 +10,10 @@ namespace uavsim::core {
 Eigen::Matrix3d BodyToEnu(const Eigen::Vector3d& attitude_rad) {
   // Body axes: x forward, y left, z up. Pitch is nose-up positive, hence the
   // rotation about y by -pitch.
-  const Eigen::Matrix3d r =
-      (Eigen::AngleAxisd(attitude_rad.z(), Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(-attitude_rad.y(), Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(attitude_rad.x(), Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(attitude_rad.z(), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-attitude_rad.y(), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(attitude_rad.x(), Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
   return r;
 }
 
@@ -32,8 +31,7 @@ OwnMeasurement MeasureOwn(const AgentState& own, const SensorConfig& sensor, Rng
 
 IVec3 PositionBox(const Interval& azimuth_rad, const Interval& elevation_rad, const Interval& range_m) {
   const Interval ce = Cos(elevation_rad);
-  return {Cos(azimuth_rad) * ce * range_m, Sin(azimuth_rad) * ce * range_m,
-          Sin(elevation_rad) * range_m};
+  return {Cos(azimuth_rad) * ce * range_m, Sin(azimuth_rad) * ce * range_m, Sin(elevation_rad) * range_m};
 }
 
 Interval RadiusBox(const Interval& width_rad, const Interval& range_m) {
@@ -41,8 +39,8 @@ Interval RadiusBox(const Interval& width_rad, const Interval& range_m) {
   return s / (Interval(1.0) - s) * range_m;
 }
 
-ObstacleMeasurement MeasureObstacle(const AgentState& own, const AgentState& obstacle,
-                                    double obstacle_radius_m, const SensorConfig& sensor, Rng& rng) {
+ObstacleMeasurement MeasureObstacle(const AgentState& own, const AgentState& obstacle, double obstacle_radius_m,
+                                    const SensorConfig& sensor, Rng& rng) {
   const Eigen::Vector3d rel_enu = obstacle.position_enu_m - own.position_enu_m;
   const double d = rel_enu.norm();
   if (!(d > 0.0)) {

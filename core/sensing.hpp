@@ -38,12 +38,11 @@ OwnMeasurement MeasureOwn(const AgentState& own, const SensorConfig& sensor, Rng
 // Draws 4 normals from `rng` (azimuth, elevation, width, range). The caller
 // gates by range first. Throws std::invalid_argument if the two centres
 // coincide.
-ObstacleMeasurement MeasureObstacle(const AgentState& own, const AgentState& obstacle,
-                                    double obstacle_radius_m, const SensorConfig& sensor, Rng& rng);
+ObstacleMeasurement MeasureObstacle(const AgentState& own, const AgentState& obstacle, double obstacle_radius_m,
+                                    const SensorConfig& sensor, Rng& rng);
 
 // Eq. 1 and Eq. 2 on given interval measurements (exposed for tests).
-IVec3 PositionBox(const Interval& azimuth_rad, const Interval& elevation_rad,
-                  const Interval& range_m);
+IVec3 PositionBox(const Interval& azimuth_rad, const Interval& elevation_rad, const Interval& range_m);
 Interval RadiusBox(const Interval& width_rad, const Interval& range_m);
 
 }  // namespace uavsim::core

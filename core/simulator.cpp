@@ -99,8 +99,8 @@ RunResult RunInProcess(const Scenario& scenario, std::uint64_t seed, const RunOp
   std::vector<AgentController> controllers;
   controllers.reserve(scenario.agents.size());
   for (std::uint32_t i = 0; i < scenario.agents.size(); ++i) {
-    controllers.emplace_back(i, scenario.agents[i], scenario.algorithm, scenario.dt_s,
-                             scenario.waypoint_tolerance_m, seed);
+    controllers.emplace_back(i, scenario.agents[i], scenario.algorithm, scenario.dt_s, scenario.waypoint_tolerance_m,
+                             seed);
   }
   RunResult result;
   auto emit = [&](StepRecord&& rec) {

@@ -15,9 +15,9 @@
 namespace uavsim::core {
 
 struct RunOptions {
-  bool keep_states = true;     // keep per-step states in the result
-  bool keep_decisions = false; // keep per-step decisions in the result
-  bool perturb = false;        // apply the scenario's Monte-Carlo perturbation
+  bool keep_states = true;      // keep per-step states in the result
+  bool keep_decisions = false;  // keep per-step decisions in the result
+  bool perturb = false;         // apply the scenario's Monte-Carlo perturbation
   // Optional clock injected by the caller (core reads no clock itself): if
   // set, each agent step is timed with it and StepRecord::compute_us filled.
   std::function<double()> now_us;
@@ -25,9 +25,9 @@ struct RunOptions {
 
 struct StepRecord {
   std::uint64_t step = 0;
-  std::vector<AgentState> states;     // every agent, id order
-  std::vector<Decision> decisions;    // per agent (empty if not kept / inactive)
-  std::vector<double> compute_us;     // per agent time of the step k-1 -> k (0 if inactive or untimed)
+  std::vector<AgentState> states;   // every agent, id order
+  std::vector<Decision> decisions;  // per agent (empty if not kept / inactive)
+  std::vector<double> compute_us;   // per agent time of the step k-1 -> k (0 if inactive or untimed)
 };
 
 struct RunResult {
@@ -65,7 +65,10 @@ class Lockstep {
   Event MarkLost(std::uint32_t agent);
 
   // Ends the run early (e.g. aborted by the user).
-  void Abort() { finished_ = true; aborted_ = true; }
+  void Abort() {
+    finished_ = true;
+    aborted_ = true;
+  }
 
   Outcome Finish() const;
 

@@ -12,9 +12,8 @@ const char* ToString(AgentStatus s) {
 }
 
 bool operator==(const AgentState& a, const AgentState& b) {
-  return a.id == b.id && a.position_enu_m == b.position_enu_m &&
-         a.velocity_enu_mps == b.velocity_enu_mps && a.attitude_rad == b.attitude_rad &&
-         a.rates_radps == b.rates_radps && a.status == b.status &&
+  return a.id == b.id && a.position_enu_m == b.position_enu_m && a.velocity_enu_mps == b.velocity_enu_mps &&
+         a.attitude_rad == b.attitude_rad && a.rates_radps == b.rates_radps && a.status == b.status &&
          a.waypoint_index == b.waypoint_index;
 }
 

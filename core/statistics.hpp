@@ -26,13 +26,13 @@ Proportion Wilson(std::uint64_t k, std::uint64_t n, double z = 1.959963984540054
 struct RunSummary {
   std::uint64_t seed = 0;
   std::uint32_t agents = 0;
-  std::uint32_t collisions = 0;          // collision events
-  std::uint32_t agents_in_collision = 0; // agents with at least one collision
+  std::uint32_t collisions = 0;           // collision events
+  std::uint32_t agents_in_collision = 0;  // agents with at least one collision
   std::uint32_t waypoints_reached = 0;
   std::uint32_t waypoints_total = 0;
-  double min_clearance_m = 0.0;          // over all pairs
+  double min_clearance_m = 0.0;  // over all pairs
   std::uint64_t state_hash = 0;
-  std::vector<double> compute_us;        // every agent step's compute time
+  std::vector<double> compute_us;  // every agent step's compute time
 };
 
 RunSummary Summarize(const Outcome& outcome, std::vector<double> compute_us);
@@ -40,7 +40,7 @@ RunSummary Summarize(const Outcome& outcome, std::vector<double> compute_us);
 struct MonteCarloStats {
   std::uint64_t runs = 0;
   Proportion collided_runs;
-  Proportion agents_collided;   // agents with a collision / (runs x agents)
+  Proportion agents_collided;  // agents with a collision / (runs x agents)
   Proportion waypoints;
   double min_clearance_min_m = 0.0;
   double min_clearance_median_m = 0.0;

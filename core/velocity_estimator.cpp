@@ -5,8 +5,7 @@
 
 namespace uavsim::core {
 
-VelocityEstimator::VelocityEstimator(const EstimatorConfig& config, double dt_s)
-    : config_(config), dt_s_(dt_s) {
+VelocityEstimator::VelocityEstimator(const EstimatorConfig& config, double dt_s) : config_(config), dt_s_(dt_s) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("VelocityEstimator: dt_s must be > 0");
   if (config.window_samples < 1) throw std::invalid_argument("VelocityEstimator: window_samples must be >= 1");
 }

@@ -251,12 +251,12 @@ std::optional<WorldJoinFailedReport> ParseJoinFailedReport(const std::string& li
 
 std::string FormatRunSummary(const WorldOutcomeReport& r) {
   char buf[128];
-  std::string out = "outcome: " + QuoteReportValue(r.scenario) + " seed " + std::to_string(r.seed) + ": " + std::to_string(r.steps) +
-                    " steps (";
+  std::string out = "outcome: " + QuoteReportValue(r.scenario) + " seed " + std::to_string(r.seed) + ": " +
+                    std::to_string(r.steps) + " steps (";
   std::snprintf(buf, sizeof buf, "%.3f", r.duration_s);
   out += std::string(buf) + " s simulated), " + std::to_string(r.collisions) + " collisions, way-points " +
-         std::to_string(r.waypoints_reached) + "/" + std::to_string(r.waypoints_total) + ", " +
-         std::to_string(r.lost) + " lost, end " + r.end + "\n";
+         std::to_string(r.waypoints_reached) + "/" + std::to_string(r.waypoints_total) + ", " + std::to_string(r.lost) +
+         " lost, end " + r.end + "\n";
   out += "state hash: " + Hex16(r.state_hash) + "\n";
   std::snprintf(buf, sizeof buf, "wall time: %.3f s (%.1f steps/s)\n", r.wall_s, r.steps_per_s);
   return out + buf;

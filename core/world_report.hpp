@@ -94,5 +94,4 @@ std::optional<std::string> UnquoteReportValue(const std::string& text);
 //   wall time: 0.156 s (899.6 steps/s)
 std::string FormatRunSummary(const WorldOutcomeReport& r);
 
-
 }  // namespace uavsim::core

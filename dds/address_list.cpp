@@ -69,8 +69,7 @@ HostPort ParseEntry(const std::string& entry, std::uint16_t default_port) {
   out.port = default_port;
   if (colon != std::string::npos) {
     const std::string port = entry.substr(colon + 1);
-    if (port.empty() || port.size() > 5 ||
-        port.find_first_not_of("0123456789") != std::string::npos) {
+    if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) {
       Fail(entry, "has no valid port after ':' (expected 1..65535)");
     }
     const long value = std::stol(port);
@@ -98,8 +97,7 @@ std::vector<HostPort> ParseAddressList(const std::string& text, std::uint16_t de
   std::size_t i = 0;
   while (true) {
     const auto j = text.find(',', i);
-    out.push_back(ParseEntry(Trim(text.substr(i, j == std::string::npos ? std::string::npos : j - i)),
-                             default_port));
+    out.push_back(ParseEntry(Trim(text.substr(i, j == std::string::npos ? std::string::npos : j - i)), default_port));
     if (j == std::string::npos) break;
     i = j + 1;
   }

@@ -102,8 +102,8 @@ std::vector<core::SensedAgent> FromWire(const std::vector<wire::SensedAgent>& se
   return out;
 }
 
-wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_t step,
-                   double compute_time_s, const core::Decision* decision) {
+wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_t step, double compute_time_s,
+                   const core::Decision* decision) {
   wire::State w;
   w.agent_id(s.id);
   w.run_id(run_id);
@@ -156,8 +156,7 @@ core::Event FromWire(const wire::Event& w) {
   return e;
 }
 
-wire::Outcome ToWire(const core::Outcome& o, std::uint64_t run_id, double wall_time_s,
-                     std::uint32_t agents_lost) {
+wire::Outcome ToWire(const core::Outcome& o, std::uint64_t run_id, double wall_time_s, std::uint32_t agents_lost) {
   wire::Outcome w;
   w.run_id(run_id);
   w.scenario(o.scenario);

@@ -16,8 +16,8 @@
 
 namespace uavsim::dds {
 
-wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_t step,
-                   double compute_time_s, const core::Decision* decision = nullptr);
+wire::State ToWire(const core::AgentState& s, std::uint64_t run_id, std::uint64_t step, double compute_time_s,
+                   const core::Decision* decision = nullptr);
 core::AgentState FromWire(const wire::State& s);
 // The decision a state sample carries (that of the step that led to it).
 core::Decision DecisionFromWire(const wire::State& s);
@@ -29,8 +29,7 @@ std::vector<core::SensedAgent> FromWire(const std::vector<wire::SensedAgent>& se
 wire::Event ToWire(const core::Event& e, std::uint64_t run_id);
 core::Event FromWire(const wire::Event& e);
 
-wire::Outcome ToWire(const core::Outcome& o, std::uint64_t run_id, double wall_time_s,
-                     std::uint32_t agents_lost);
+wire::Outcome ToWire(const core::Outcome& o, std::uint64_t run_id, double wall_time_s, std::uint32_t agents_lost);
 core::Outcome FromWire(const wire::Outcome& o);
 
 }  // namespace uavsim::dds

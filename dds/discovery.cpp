@@ -31,8 +31,8 @@ std::string ResolveIpv4(const std::string& option, const std::string& host) {
   addrinfo* result = nullptr;
   const int rc = ::getaddrinfo(host.c_str(), nullptr, &hints, &result);
   if (rc != 0 || result == nullptr) {
-    throw DiscoveryError(option + ": cannot resolve host name \"" + host + "\" to an IPv4 address: " +
-                         ::gai_strerror(rc) + " (got " + host + ")");
+    throw DiscoveryError(option + ": cannot resolve host name \"" + host +
+                         "\" to an IPv4 address: " + ::gai_strerror(rc) + " (got " + host + ")");
   }
   char text[INET_ADDRSTRLEN] = {};
   const auto* in = reinterpret_cast<const sockaddr_in*>(result->ai_addr);
@@ -86,8 +86,8 @@ const char* ParticipantProfileFor(const NodeOptions& options) {
 
 std::string ApplyDiscovery(const NodeOptions& options, int domain_id, DomainParticipantQos& qos) {
   if (!options.discovery_server.empty() && !options.peers.empty()) {
-    throw DiscoveryError("--discovery-server and --peers exclude each other (got both: " +
-                         options.discovery_server + " and " + options.peers + ")");
+    throw DiscoveryError("--discovery-server and --peers exclude each other (got both: " + options.discovery_server +
+                         " and " + options.peers + ")");
   }
   const std::string profile = ParticipantProfileFor(options);
   auto& builtin = qos.wire_protocol().builtin;

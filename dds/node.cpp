@@ -47,16 +47,15 @@ void Node::PublishJoin(JoinWriter& writer, wire::Role role, std::int32_t request
 void Node::Reject(RejectCounter& counter, dds::Reject why, const std::string& source, const std::string& what,
                   const std::string& context, const std::string& detail) {
   if (counter.Count(why, source)) {
-    log().warn("{}rejected a {} sample from {} ({}{}); further rejects from it are counted, not logged", context,
-               what, source, ToString(why), detail);
+    log().warn("{}rejected a {} sample from {} ({}{}); further rejects from it are counted, not logged", context, what,
+               source, ToString(why), detail);
   }
 }
 
 std::optional<int> Node::CheckWorld(WorldWatchdog& watchdog, const TickReader& ticks, std::uint64_t run_id) {
   const bool matched = !watchdog.pinned().empty() && ticks.matched().Has(watchdog.pinned());
   switch (watchdog.Check(WorldWatchdog::Clock::now(), matched, ticks.alive_writers())) {
-    case WorldWatchdog::Verdict::kFine:
-      return std::nullopt;
+    case WorldWatchdog::Verdict::kFine: return std::nullopt;
     case WorldWatchdog::Verdict::kSilent:
       log().error("no tick from the world for {:.1f} s in run {}: world lost, exiting", watchdog.limit_s(),
                   core::Hex16(run_id));

@@ -15,8 +15,8 @@
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/logger.h>
+#include <CLI/CLI.hpp>
 
 #include "dds/exit_codes.hpp"
 #include "dds/node_options.hpp"

@@ -27,7 +27,7 @@ CLI::Validator AddressListValidator(std::uint16_t default_port) {
 
 double LossTimeoutScale(int loss_percent) {
   if (loss_percent <= 0) return 1.0;
-  if (loss_percent >= 100) return 1e6;  // nothing gets through
+  if (loss_percent >= 100) return 1e6;                             // nothing gets through
   const double through = std::pow(1.0 - loss_percent / 100.0, 3);  // heartbeat, ack/nack, data
   const double periods = std::log(1e-6) / std::log(1.0 - through);
   return std::max(1.0, periods / 7.0);
@@ -38,12 +38,11 @@ void AddSharedNodeOptions(CLI::App& app, NodeOptions& options) {
                  "Fast DDS XML profiles (default: FASTRTPS_DEFAULT_PROFILES_FILE, else the installed or "
                  "source config/dds/uavsim_profiles.xml)")
       ->check(CLI::ExistingFile);
-  auto* server =
-      app.add_option("--discovery-server", options.discovery_server,
-                     "Discover through Fast DDS Discovery Server(s) HOST[:PORT][,...] (port default 11811; "
-                     "entry i is the server started with `fastdds discovery -i i`); UDP only")
-          ->envname("UAVSIM_DISCOVERY_SERVER")
-          ->check(AddressListValidator(kDefaultDiscoveryServerPort));
+  auto* server = app.add_option("--discovery-server", options.discovery_server,
+                                "Discover through Fast DDS Discovery Server(s) HOST[:PORT][,...] (port default 11811; "
+                                "entry i is the server started with `fastdds discovery -i i`); UDP only")
+                     ->envname("UAVSIM_DISCOVERY_SERVER")
+                     ->check(AddressListValidator(kDefaultDiscoveryServerPort));
   app.add_option("--peers", options.peers,
                  "Discover by unicast to these initial peers HOST[:PORT][,...] (list every host of the run; "
                  "without a port, the domain's well-known discovery ports); UDP only")

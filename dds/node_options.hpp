@@ -14,12 +14,12 @@ namespace uavsim::dds {
 
 struct NodeOptions {
   int domain_id = 0;
-  std::string profiles;           // XML profiles file ("" = resolve)
+  std::string profiles;  // XML profiles file ("" = resolve)
   std::string log_level = "info";
   // Multi-host discovery (dds/discovery.hpp), at most one of the two; both
   // empty = the default profile (multicast discovery, shared memory + UDP).
-  std::string discovery_server;   // HOST[:PORT][,...]: Discovery Server client, UDP only
-  std::string peers;              // HOST[:PORT][,...]: initial peers, UDP only
+  std::string discovery_server;  // HOST[:PORT][,...]: Discovery Server client, UDP only
+  std::string peers;             // HOST[:PORT][,...]: initial peers, UDP only
   // DDS-Security (dds/security.hpp): the directory made by
   // scripts/make-security.sh ("" = security off) and the identity in it
   // ("" = the process's role: world, monitor or agent).

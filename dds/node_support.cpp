@@ -61,9 +61,7 @@ std::string MakeInstanceId() {
 }
 
 void AddNodeOptions(CLI::App& app, NodeOptions& options) {
-  app.add_option("--domain", options.domain_id, "DDS domain id")
-      ->required()
-      ->check(CLI::Range(0, kMaxDomainId));
+  app.add_option("--domain", options.domain_id, "DDS domain id")->required()->check(CLI::Range(0, kMaxDomainId));
   AddSharedNodeOptions(app, options);
   app.add_option("--identity", options.identity,
                  "DDS-Security identity: a sub-directory of the --secure directory (default: the process's "

@@ -18,8 +18,7 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
     : log_(log), domain_id_(options.domain_id) {
   const int domain_id = options.domain_id;
   if (domain_id < 0 || domain_id > kMaxDomainId) {
-    throw DdsError("domain id must be in 0.." + std::to_string(kMaxDomainId) + ", got " +
-                   std::to_string(domain_id));
+    throw DdsError("domain id must be in 0.." + std::to_string(kMaxDomainId) + ", got " + std::to_string(domain_id));
   }
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos;
@@ -46,13 +45,12 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
                                      : ", DDS-Security identity '" + security.identity + "' of " + options.secure_dir) +
           ")");
   if (!security.identity.empty()) {
-    log_.info("DDS-Security on: identity '{}' ({}), governance {}", security.identity,
-              security.identity_certificate, security.governance);
+    log_.info("DDS-Security on: identity '{}' ({}), governance {}", security.identity, security.identity_certificate,
+              security.governance);
   }
   try {
     publisher_ = CheckCreated(participant_->create_publisher(PUBLISHER_QOS_DEFAULT), "create_publisher");
-    subscriber_ =
-        CheckCreated(participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT), "create_subscriber");
+    subscriber_ = CheckCreated(participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT), "create_subscriber");
   } catch (...) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
@@ -68,8 +66,8 @@ Participant::~Participant() {
   const auto rc1 = participant_->delete_contained_entities();
   const auto rc2 = DomainParticipantFactory::get_instance()->delete_participant(participant_);
   if (rc1 != ReturnCode_t::RETCODE_OK || rc2 != ReturnCode_t::RETCODE_OK) {
-    log_.warn("participant teardown: delete_contained_entities {}, delete_participant {}",
-              ReturnCodeName(rc1), ReturnCodeName(rc2));
+    log_.warn("participant teardown: delete_contained_entities {}, delete_participant {}", ReturnCodeName(rc1),
+              ReturnCodeName(rc2));
   }
 }
 
@@ -79,9 +77,9 @@ Topic* Participant::GetTopic(const std::string& short_name, TypeSupport type) {
   auto it = topics_.find(short_name);
   if (it != topics_.end()) return it->second;
   CheckRc(type.register_type(participant_), "register_type(" + type.get_type_name() + ")");
-  Topic* topic = CheckCreated(
-      participant_->create_topic(TopicName(short_name), type.get_type_name(), TOPIC_QOS_DEFAULT),
-      "create_topic(" + TopicName(short_name) + ")");
+  Topic* topic =
+      CheckCreated(participant_->create_topic(TopicName(short_name), type.get_type_name(), TOPIC_QOS_DEFAULT),
+                   "create_topic(" + TopicName(short_name) + ")");
   topics_.emplace(short_name, topic);
   return topic;
 }

@@ -8,12 +8,12 @@
 #include <map>
 #include <string>
 
+#include <spdlog/logger.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <spdlog/logger.h>
 
 #include "dds/node_options.hpp"
 
@@ -45,8 +45,7 @@ class Participant {
   std::string prefix() const;
 
   // The topic "uavsim/<short_name>" of type `type`, created on first use.
-  eprosima::fastdds::dds::Topic* GetTopic(const std::string& short_name,
-                                          eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& short_name, eprosima::fastdds::dds::TypeSupport type);
 
  private:
   spdlog::logger& log_;

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <set>
 
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "dds/dds_error.hpp"
 
@@ -63,15 +63,14 @@ void LoadProfiles(const std::string& path) {
   }
 
   eprosima::fastdds::dds::DomainParticipantQos pqos;
-  if (factory->get_participant_qos_from_profile(kParticipantProfile, pqos) !=
-      ReturnCode_t::RETCODE_OK) {
+  if (factory->get_participant_qos_from_profile(kParticipantProfile, pqos) != ReturnCode_t::RETCODE_OK) {
     throw ProfileError(path + ": participant profile '" + kParticipantProfile +
-                   "' not loaded (missing, or the XML is invalid: see the Fast DDS log)");
+                       "' not loaded (missing, or the XML is invalid: see the Fast DDS log)");
   }
   // Endpoint profiles are only reachable through a participant's publisher;
   // the XML manager answers the same question without creating one.
-  using eprosima::fastrtps::xmlparser::XMLProfileManager;
   using eprosima::fastrtps::xmlparser::XMLP_ret;
+  using eprosima::fastrtps::xmlparser::XMLProfileManager;
   for (const auto& t : AllTopics()) {
     eprosima::fastrtps::PublisherAttributes pa;
     if (XMLProfileManager::fillPublisherAttributes(WriterProfile(t), pa, false) != XMLP_ret::XML_OK) {

@@ -15,9 +15,7 @@ std::string Seconds(const eprosima::fastrtps::Duration_t& d) {
   return s.str();
 }
 
-const char* Name(ReliabilityQosPolicyKind k) {
-  return k == RELIABLE_RELIABILITY_QOS ? "RELIABLE" : "BEST_EFFORT";
-}
+const char* Name(ReliabilityQosPolicyKind k) { return k == RELIABLE_RELIABILITY_QOS ? "RELIABLE" : "BEST_EFFORT"; }
 const char* Name(DurabilityQosPolicyKind k) {
   switch (k) {
     case VOLATILE_DURABILITY_QOS: return "VOLATILE";
@@ -38,10 +36,10 @@ template <typename Q>
 std::string Endpoint(const Q& q) {
   std::ostringstream s;
   s << Name(q.reliability().kind) << " " << Name(q.durability().kind) << " "
-    << (q.history().kind == KEEP_ALL_HISTORY_QOS ? "KEEP_ALL" : "KEEP_LAST")
-    << " depth " << q.history().depth << " limits " << q.resource_limits().max_samples << "/"
-    << q.resource_limits().max_instances << "/" << q.resource_limits().max_samples_per_instance
-    << " liveliness " << Name(q.liveliness().kind) << " " << Seconds(q.liveliness().lease_duration);
+    << (q.history().kind == KEEP_ALL_HISTORY_QOS ? "KEEP_ALL" : "KEEP_LAST") << " depth " << q.history().depth
+    << " limits " << q.resource_limits().max_samples << "/" << q.resource_limits().max_instances << "/"
+    << q.resource_limits().max_samples_per_instance << " liveliness " << Name(q.liveliness().kind) << " "
+    << Seconds(q.liveliness().lease_duration);
   return s.str();
 }
 

@@ -14,8 +14,8 @@ namespace {
 bool IsPlainName(const std::string& s) {
   if (s.empty() || s == "." || s == "..") return false;
   for (char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                    c == '_' || c == '.';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
     if (!ok) return false;
   }
   return true;
@@ -64,9 +64,7 @@ SecurityFiles ApplySecurity(const NodeOptions& options, const std::string& parti
   const std::string identity = options.identity.empty() ? DefaultIdentity(participant_name) : options.identity;
   SecurityFiles f = ResolveSecurityFiles(options.secure_dir, identity);
   auto& props = qos.properties().properties();
-  const auto set = [&props](const std::string& name, const std::string& value) {
-    props.emplace_back(name, value);
-  };
+  const auto set = [&props](const std::string& name, const std::string& value) { props.emplace_back(name, value); };
   // Property names of the DDS-Security specification, as Fast DDS 2.9 reads them.
   set("dds.sec.auth.plugin", "builtin.PKI-DH");
   set("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + f.identity_ca);

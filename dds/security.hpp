@@ -18,8 +18,8 @@
 namespace uavsim::dds {
 
 struct SecurityFiles {
-  std::string identity;              // e.g. "world", "agent-3"
-  std::string identity_ca;           // absolute paths
+  std::string identity;     // e.g. "world", "agent-3"
+  std::string identity_ca;  // absolute paths
   std::string identity_certificate;
   std::string private_key;
   std::string permissions_ca;

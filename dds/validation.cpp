@@ -35,9 +35,7 @@ std::string RejectCounter::Summary() const {
   return out.empty() ? "none" : out;
 }
 
-bool IsFinite(const wire::Vec3& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
+bool IsFinite(const wire::Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
 std::optional<Reject> CheckDecision(const wire::StepDecision& d, std::uint32_t agent_id, std::uint32_t agent_count) {
   if (!std::isfinite(d.heading_error_rad()) || !std::isfinite(d.elevation_error_rad()) ||
@@ -106,8 +104,7 @@ std::optional<Reject> CheckOutcome(const wire::Outcome& o) {
   if (!std::isfinite(o.duration_s()) || !std::isfinite(o.wall_time_s())) return Reject::kNonFinite;
   if (o.end_reason() > 3) return Reject::kBadValue;
   for (const auto& p : o.pairs()) {
-    if (!std::isfinite(p.min_distance_m()) || !std::isfinite(p.min_clearance_m()) ||
-        !std::isfinite(p.time_s())) {
+    if (!std::isfinite(p.min_distance_m()) || !std::isfinite(p.min_clearance_m()) || !std::isfinite(p.time_s())) {
       return Reject::kNonFinite;
     }
   }

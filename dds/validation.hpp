@@ -15,14 +15,14 @@
 namespace uavsim::dds {
 
 enum class Reject : std::uint8_t {
-  kNonFinite = 0,   // NaN or infinity in a number
-  kWrongRun = 1,    // run id is not the receiver's current run
-  kUnknownAgent = 2,// agent id outside 0..agent_count-1
-  kStaleStep = 3,   // step before the expected window
-  kFutureStep = 4,  // step after the expected window
-  kBadValue = 5,    // enum / status out of range, empty active set entry...
+  kNonFinite = 0,      // NaN or infinity in a number
+  kWrongRun = 1,       // run id is not the receiver's current run
+  kUnknownAgent = 2,   // agent id outside 0..agent_count-1
+  kStaleStep = 3,      // step before the expected window
+  kFutureStep = 4,     // step after the expected window
+  kBadValue = 5,       // enum / status out of range, empty active set entry...
   kForeignWriter = 6,  // sent by a participant other than the one assigned (slot's agent, the world)
-  kOversized = 7,   // a sequence longer than its bound (e.g. a tick's active set > agent count)
+  kOversized = 7,      // a sequence longer than its bound (e.g. a tick's active set > agent count)
 };
 inline constexpr std::size_t kRejectKinds = 8;
 const char* ToString(Reject r);

@@ -27,7 +27,8 @@ std::string HashText(const Reader& r, const Field& f) {
 
 void ReadClearance(Reader& r, const Field& f, Checks& c) {
   if (!f.value.IsMap()) {
-    if (!kit::IsPlainNumber(f.value)) r.Fail(f, "must be a number (every pair) or a mapping {A1-A2: 3.0, default: 2.0}");
+    if (!kit::IsPlainNumber(f.value))
+      r.Fail(f, "must be a number (every pair) or a mapping {A1-A2: 3.0, default: 2.0}");
     c.min_clearance_default_m = r.Number(f);
     return;
   }

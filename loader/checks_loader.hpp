@@ -24,7 +24,7 @@ namespace uavsim::loader {
 // A per-pair clearance threshold and where the file says it (for errors
 // found only against a record, e.g. a pair name no run has).
 struct PairClearance {
-  std::string pair;   // "A1-A2"
+  std::string pair;  // "A1-A2"
   double clearance_m = 0.0;
   std::string where;  // "file:line:column: min_clearance_m.A1-A2"
 };

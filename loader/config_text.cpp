@@ -78,7 +78,6 @@ Utf8Sequence DecodeUtf8(const std::string& text, std::size_t i) {
   return s;
 }
 
-
 void CheckConfigText(const std::string& text, const std::string& source_name) {
   int line = 1;
   int column = 1;
@@ -115,9 +114,9 @@ void CheckConfigText(const std::string& text, const std::string& source_name) {
   // is ',' outside a flow collection (found by fuzzing: e.g. " a: 1\n,").
   // Refuse it here as a syntax error. A light scan: flow depth, quoted
   // scalars and block scalars (| and >) are followed; comments skipped.
-  int depth = 0;             // [ { nesting
-  char quote = 0;            // open ' or " spanning lines
-  int block_indent = -1;     // inside a block scalar: indentation of its parent line
+  int depth = 0;          // [ { nesting
+  char quote = 0;         // open ' or " spanning lines
+  int block_indent = -1;  // inside a block scalar: indentation of its parent line
   line = 1;
   for (std::size_t start = 0; start < text.size(); ++line) {
     std::size_t end = text.find('\n', start);
@@ -169,8 +168,8 @@ void CheckConfigText(const std::string& text, const std::string& source_name) {
       // Only where a node starts: first on the line or after ':', '-' or '?'
       // (not inside a plain scalar such as "see *note*, ok").
       const std::size_t before = k == start ? std::string::npos : text.find_last_not_of(" \t", k - 1);
-      const bool node_start = before == std::string::npos || before < start ||
-                              std::strchr(":-?", text[before]) != nullptr;
+      const bool node_start =
+          before == std::string::npos || before < start || std::strchr(":-?", text[before]) != nullptr;
       if (depth == 0 && (ch == '!' || ch == '&' || ch == '*') && node_start &&
           (k == start || text[k - 1] == ' ' || text[k - 1] == '\t')) {
         std::size_t t = k + 1;
@@ -237,15 +236,14 @@ YamlDocuments CountYamlDocuments(const std::string& text, const std::string& sou
   return d;
 }
 
-
 std::string ReadConfigFile(const std::string& path) {
   constexpr std::size_t kMaxConfigBytes = std::size_t{64} << 20;
   errno = 0;
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                             &std::fclose);
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   const int open_errno = errno;
   if (!file) {
-    throw ConfigError(ConfigMessage(Place(path, 1, 1), "(file)", "cannot open: " + std::generic_category().message(open_errno)));
+    throw ConfigError(
+        ConfigMessage(Place(path, 1, 1), "(file)", "cannot open: " + std::generic_category().message(open_errno)));
   }
   std::string text;
   std::array<char, 1 << 16> buf{};
@@ -255,14 +253,15 @@ std::string ReadConfigFile(const std::string& path) {
     text.append(buf.data(), n);
     // Bounds the memory a wrong path (say /dev/zero) can take.
     if (text.size() > kMaxConfigBytes) {
-      throw ConfigError(ConfigMessage(Place(path, 1, 1), "(file)",
-                                      "larger than " + std::to_string(kMaxConfigBytes >> 20) +
-                                          " MiB, not a configuration file"));
+      throw ConfigError(
+          ConfigMessage(Place(path, 1, 1), "(file)",
+                        "larger than " + std::to_string(kMaxConfigBytes >> 20) + " MiB, not a configuration file"));
     }
   }
   const int read_errno = errno;
   if (std::ferror(file.get()) != 0) {
-    throw ConfigError(ConfigMessage(Place(path, 1, 1), "(file)", "cannot read: " + std::generic_category().message(read_errno)));
+    throw ConfigError(
+        ConfigMessage(Place(path, 1, 1), "(file)", "cannot read: " + std::generic_category().message(read_errno)));
   }
   return text;
 }

@@ -57,8 +57,9 @@ core::AgentSpec ReadAgent(Reader& r, const Field& f) {
 }
 
 core::Scenario ReadScenario(Reader& r, const Field& doc) {
-  const MapReader m(r, doc, {"name", "description", "dt_s", "duration_s", "waypoint_tolerance_m", "seed",
-                             "algorithm", "perturbation", "agents"});
+  const MapReader m(r, doc,
+                    {"name", "description", "dt_s", "duration_s", "waypoint_tolerance_m", "seed", "algorithm",
+                     "perturbation", "agents"});
   core::Scenario s;
   s.name = r.NonEmptyString(m.Need("name"));
   if (auto x = m.Get("description")) s.description = r.String(*x);

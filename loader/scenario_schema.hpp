@@ -40,7 +40,8 @@ Key<S> Real(const char* name, double S::*member, Range range) {
 
 template <typename S>
 Key<S> Integer(const char* name, int S::*member, int lo, int hi) {
-  return {name, [member, lo, hi](const kit::Reader& r, const kit::Field& f, S& s) { s.*member = r.IntegerIn(f, lo, hi); },
+  return {name,
+          [member, lo, hi](const kit::Reader& r, const kit::Field& f, S& s) { s.*member = r.IntegerIn(f, lo, hi); },
           [member](const S& s) { return std::to_string(s.*member); }};
 }
 
@@ -49,8 +50,7 @@ Key<S> Integer(const char* name, int S::*member, int lo, int hi) {
 template <typename S, typename E>
 Key<S> Choice(const char* name, E S::*member, std::initializer_list<E> values) {
   const std::vector<E> list(values);
-  return {name,
-          [member, list](const kit::Reader& r, const kit::Field& f, S& s) { s.*member = r.Enum(f, list); },
+  return {name, [member, list](const kit::Reader& r, const kit::Field& f, S& s) { s.*member = r.Enum(f, list); },
           [member](const S& s) { return std::string(core::ToString(s.*member)); }};
 }
 

@@ -10,10 +10,7 @@
 namespace uavsim::loader::kit {
 namespace {
 
-std::string ChildPath(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-
+std::string ChildPath(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 bool IsPlainBool(const YAML::Node& node) {
   return node.IsScalar() && (node.Tag() == "?" || node.Tag() == "tag:yaml.org,2002:bool");
@@ -30,8 +27,8 @@ std::pair<const char*, const char*> Digits(const std::string& text) {
 }  // namespace
 
 bool IsPlainNumber(const YAML::Node& node) {
-  return node.IsScalar() && (node.Tag() == "?" || node.Tag() == "tag:yaml.org,2002:float" ||
-                             node.Tag() == "tag:yaml.org,2002:int");
+  return node.IsScalar() &&
+         (node.Tag() == "?" || node.Tag() == "tag:yaml.org,2002:float" || node.Tag() == "tag:yaml.org,2002:int");
 }
 
 std::string YamlSyntaxError(const std::string& source, const YAML::Mark& mark, const std::string& msg) {
@@ -44,8 +41,7 @@ std::string YamlSyntaxError(const std::string& source, const YAML::Mark& mark, c
 std::string Describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Scalar:
-      return node.Tag() == "!" ? "\"" + node.Scalar() + "\"" : node.Scalar();
+    case YAML::NodeType::Scalar: return node.Tag() == "!" ? "\"" + node.Scalar() + "\"" : node.Scalar();
     case YAML::NodeType::Sequence: {
       std::string out = "[";
       for (auto it = node.begin(); it != node.end() && out.size() < 80; ++it) {

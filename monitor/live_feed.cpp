@@ -17,8 +17,8 @@ void LiveFeed::BeginRun(std::uint64_t run_id, const core::Scenario& scenario) {
   server_.BeginRun(scenario, label);
 }
 
-void LiveFeed::AddState(std::uint64_t run_id, std::uint64_t step, const core::AgentState& state,
-                        double compute_time_s, const core::Decision& decision) {
+void LiveFeed::AddState(std::uint64_t run_id, std::uint64_t step, const core::AgentState& state, double compute_time_s,
+                        const core::Decision& decision) {
   if (!active_ || run_id != run_id_ || state.id >= agents_) return;
   samples_[state.id][step] = {state, compute_time_s * 1e6, decision};
 }

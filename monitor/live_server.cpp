@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <deque>
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -44,8 +44,8 @@ void PutLe(unsigned char* p, std::uint64_t v, int bytes) {
 
 // Only page files: a plain name with a page extension, never a dot file.
 std::optional<std::string> ContentType(const std::string& name) {
-  if (name.empty() || name[0] == '.' || name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_.-") !=
-                                            std::string::npos) {
+  if (name.empty() || name[0] == '.' ||
+      name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_.-") != std::string::npos) {
     return std::nullopt;
   }
   const auto ends = [&](const char* ext) {

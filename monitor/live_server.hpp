@@ -30,10 +30,10 @@
 namespace uavsim::monitor {
 
 struct LiveServerOptions {
-  std::string address = "127.0.0.1";  // listen address
-  std::uint16_t port = 0;             // 0: any free port (see LiveServer::port())
-  std::string web_dir;                // index.html, app.js, node_modules/three/build/
-  double max_rate_hz = 25.0;          // most scene updates a second
+  std::string address = "127.0.0.1";      // listen address
+  std::uint16_t port = 0;                 // 0: any free port (see LiveServer::port())
+  std::string web_dir;                    // index.html, app.js, node_modules/three/build/
+  double max_rate_hz = 25.0;              // most scene updates a second
   std::size_t client_queue_frames = 256;  // per client, then its data frames are dropped
 };
 

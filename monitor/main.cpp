@@ -46,18 +46,21 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "uavsim-monitor: live view on http://%s:%u/ (foxglove.websocket.v1 on ws://%s:%u)\n",
                    live.address.c_str(), server->port(), live.address.c_str(), server->port());
       if (!std::filesystem::exists(live.web_dir + "/node_modules/three/build/three.module.js")) {
-        std::fprintf(stderr, "uavsim-monitor: %s/node_modules/three is missing (scripts/install-deps.sh installs it): "
-                     "the page will not load\n", live.web_dir.c_str());
+        std::fprintf(stderr,
+                     "uavsim-monitor: %s/node_modules/three is missing (scripts/install-deps.sh installs it): "
+                     "the page will not load\n",
+                     live.web_dir.c_str());
       }
     }
     uavsim::monitor::MonitorNode node(options);
     const int rc = node.Run();
     if (server) {
       const uavsim::monitor::LiveStats st = server->stats();
-      std::fprintf(stderr, "uavsim-monitor: live view: %llu steps in, %llu shown, %llu clients, %llu frames dropped for "
-                   "slow clients\n", static_cast<unsigned long long>(st.steps_in),
-                   static_cast<unsigned long long>(st.steps_published), static_cast<unsigned long long>(st.clients),
-                   static_cast<unsigned long long>(st.frames_dropped));
+      std::fprintf(stderr,
+                   "uavsim-monitor: live view: %llu steps in, %llu shown, %llu clients, %llu frames dropped for "
+                   "slow clients\n",
+                   static_cast<unsigned long long>(st.steps_in), static_cast<unsigned long long>(st.steps_published),
+                   static_cast<unsigned long long>(st.clients), static_cast<unsigned long long>(st.frames_dropped));
     }
     return rc;
   });

@@ -15,7 +15,7 @@ namespace uavsim::monitor {
 
 namespace {
 using eprosima::fastdds::dds::SampleInfo;
-constexpr std::uint32_t kMaxAgents = 256;  // max_instances of the state topic
+constexpr std::uint32_t kMaxAgents = 256;     // max_instances of the state topic
 constexpr std::size_t kMaxHeldStates = 4096;  // states of not yet assigned runs
 
 // Deadlines grow with the loss rate (liveliness and repairs take longer).
@@ -141,8 +141,8 @@ void MonitorNode::HandleAssigns() {
       return;
     }
     if (a.slot_participants().size() != r.scenario->agents.size()) {
-      log().error("run {:016x}: assignment names the participants of {} slots, the scenario has {} agents",
-                  a.run_id(), a.slot_participants().size(), r.scenario->agents.size());
+      log().error("run {:016x}: assignment names the participants of {} slots, the scenario has {} agents", a.run_id(),
+                  a.slot_participants().size(), r.scenario->agents.size());
       r.scenario.reset();
       return;
     }
@@ -196,9 +196,8 @@ void MonitorNode::HandleTicks() {
 }
 
 void MonitorNode::HandleStates() {
-  state_reader_->TakeAll([&](const wire::State& s, const SampleInfo& info) {
-    OnState(s, dds::PrefixOf(info.publication_handle));
-  });
+  state_reader_->TakeAll(
+      [&](const wire::State& s, const SampleInfo& info) { OnState(s, dds::PrefixOf(info.publication_handle)); });
 }
 
 void MonitorNode::OnState(const wire::State& s, const std::string& source) {

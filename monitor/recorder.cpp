@@ -96,8 +96,8 @@ bool Recorder::Continue(Run& r) {
   return false;
 }
 
-bool Recorder::AddState(std::uint64_t run_id, std::uint64_t step, const core::AgentState& state,
-                        double compute_time_s, const core::Decision& decision) {
+bool Recorder::AddState(std::uint64_t run_id, std::uint64_t step, const core::AgentState& state, double compute_time_s,
+                        const core::Decision& decision) {
   const auto it = runs_.find(run_id);
   if (it == runs_.end() || !it->second.steps) return false;
   Run& r = it->second;
@@ -192,8 +192,8 @@ void Recorder::Close(std::uint64_t run_id, Run& r) {
   writer_.SetMonitorNotes(r.record_id, notes);
   writer_.EndRun(r.record_id, summary.outcome);
   log_.info("run {} recorded: {} steps, {} collisions, {} lost, hash {}, {} gaps -> {}", Hex16(run_id),
-            summary.outcome.steps, summary.outcome.collisions, summary.agents_lost,
-            Hex16(summary.outcome.state_hash), r.steps->gaps().size(), Location(run_id));
+            summary.outcome.steps, summary.outcome.collisions, summary.agents_lost, Hex16(summary.outcome.state_hash),
+            r.steps->gaps().size(), Location(run_id));
   for (StepObserver* o : observers_) o->OnRunEnd(run_id, summary);
   runs_.erase(run_id);
 }

@@ -85,8 +85,8 @@ class Recorder {
     std::optional<core::StepAssembler> steps;
     std::int64_t record_id = 0;
     core::StateHasher hasher;
-    std::optional<RunSummary> summary;       // the outcome came
-    bool ended_event = false;                // the world's run_ended event came: every event is in
+    std::optional<RunSummary> summary;         // the outcome came
+    bool ended_event = false;                  // the world's run_ended event came: every event is in
     std::vector<core::Event> recorded_events;  // already in the record (continued run)
     std::vector<core::Event> early_events;     // came before BeginRun
   };

@@ -447,9 +447,7 @@ std::string FoxgloveScene::EventLog(const core::Event& e) const {
       std::snprintf(buf, sizeof buf, "%s reached way-point %u (%.2f m)", name(e.agent_a).c_str(), e.index,
                     e.distance_m);
       break;
-    case core::EventType::kArrived:
-      std::snprintf(buf, sizeof buf, "%s arrived", name(e.agent_a).c_str());
-      break;
+    case core::EventType::kArrived: std::snprintf(buf, sizeof buf, "%s arrived", name(e.agent_a).c_str()); break;
     case core::EventType::kLost:
       level = 3;  // warning
       std::snprintf(buf, sizeof buf, "%s lost", name(e.agent_a).c_str());

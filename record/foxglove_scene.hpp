@@ -52,10 +52,10 @@ struct SceneMessage {
 // One step of a run as the scene needs it.
 struct SceneStep {
   std::uint64_t step = 0;
-  std::vector<core::AgentState> states;    // every agent, id order
-  std::vector<core::Decision> decisions;   // per agent, or empty if not known
-  std::vector<double> compute_us;          // per agent, or empty (0: not measured)
-  std::vector<core::Event> events;         // events of the segment step -> step+1
+  std::vector<core::AgentState> states;   // every agent, id order
+  std::vector<core::Decision> decisions;  // per agent, or empty if not known
+  std::vector<double> compute_us;         // per agent, or empty (0: not measured)
+  std::vector<core::Event> events;        // events of the segment step -> step+1
 };
 
 class FoxgloveScene {

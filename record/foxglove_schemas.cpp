@@ -4,12 +4,13 @@
 // fields for the reader and for tools that validate JSON against it.
 namespace uavsim::record::schemas {
 namespace {
-#define UAVSIM_VEC3 R"({"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}}})"
-#define UAVSIM_QUAT                                                                                            \
+#define UAVSIM_VEC3 \
+  R"({"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"}}})"
+#define UAVSIM_QUAT                                                                                      \
   R"({"type":"object","properties":{"x":{"type":"number"},"y":{"type":"number"},"z":{"type":"number"},)" \
   R"("w":{"type":"number"}}})"
 #define UAVSIM_TIME R"({"type":"object","properties":{"sec":{"type":"integer"},"nsec":{"type":"integer"}}})"
-#define UAVSIM_COLOR                                                                                           \
+#define UAVSIM_COLOR                                                                                     \
   R"({"type":"object","properties":{"r":{"type":"number"},"g":{"type":"number"},"b":{"type":"number"},)" \
   R"("a":{"type":"number"}}})"
 #define UAVSIM_POSE R"({"type":"object","properties":{"position":)" UAVSIM_VEC3 R"(,"orientation":)" UAVSIM_QUAT "}}"
@@ -24,18 +25,19 @@ const char* const kSceneUpdate =
     R"("lifetime":)" UAVSIM_TIME R"(,"frame_locked":{"type":"boolean"},)"
     R"("metadata":{"type":"array","items":{"type":"object","properties":{"key":{"type":"string"},)"
     R"("value":{"type":"string"}}}},)"
-    R"("spheres":{"type":"array","items":{"type":"object","properties":{"pose":)" UAVSIM_POSE
-    R"(,"size":)" UAVSIM_VEC3 R"(,"color":)" UAVSIM_COLOR R"(}}},)"
+    R"("spheres":{"type":"array","items":{"type":"object","properties":{"pose":)" UAVSIM_POSE R"(,"size":)" UAVSIM_VEC3
+    R"(,"color":)" UAVSIM_COLOR R"(}}},)"
     R"("arrows":{"type":"array","items":{"type":"object","properties":{"pose":)" UAVSIM_POSE
     R"(,"shaft_length":{"type":"number"},"shaft_diameter":{"type":"number"},"head_length":{"type":"number"},)"
     R"("head_diameter":{"type":"number"},"color":)" UAVSIM_COLOR R"(}}},)"
-    R"("cubes":{"type":"array","items":{"type":"object","properties":{"pose":)" UAVSIM_POSE
-    R"(,"size":)" UAVSIM_VEC3 R"(,"color":)" UAVSIM_COLOR R"(}}},)"
+    R"("cubes":{"type":"array","items":{"type":"object","properties":{"pose":)" UAVSIM_POSE R"(,"size":)" UAVSIM_VEC3
+    R"(,"color":)" UAVSIM_COLOR R"(}}},)"
     R"("lines":{"type":"array","items":{"type":"object","properties":{)"
     R"("type":{"type":"integer","description":"0 line strip, 1 line loop, 2 line list"},"pose":)" UAVSIM_POSE
     R"(,"thickness":{"type":"number"},"scale_invariant":{"type":"boolean"},)"
     R"("points":{"type":"array","items":)" UAVSIM_VEC3 R"(},"color":)" UAVSIM_COLOR
-    R"(,"colors":{"type":"array","items":)" UAVSIM_COLOR R"(},"indices":{"type":"array","items":{"type":"integer"}}}}},)"
+    R"(,"colors":{"type":"array","items":)" UAVSIM_COLOR
+    R"(},"indices":{"type":"array","items":{"type":"integer"}}}}},)"
     R"("texts":{"type":"array","items":{"type":"object","properties":{"pose":)" UAVSIM_POSE
     R"(,"billboard":{"type":"boolean"},"font_size":{"type":"number"},"scale_invariant":{"type":"boolean"},)"
     R"("color":)" UAVSIM_COLOR R"(,"text":{"type":"string"}}}})"

@@ -121,7 +121,8 @@ std::uint16_t McapWriter::AddChannel(std::uint16_t schema_id, const std::string&
                                      const std::map<std::string, std::string>& metadata) {
   CheckOpen("AddChannel");
   if (schema_id > schemas_.size()) {
-    throw std::invalid_argument("McapWriter: channel '" + topic + "' names unknown schema " + std::to_string(schema_id));
+    throw std::invalid_argument("McapWriter: channel '" + topic + "' names unknown schema " +
+                                std::to_string(schema_id));
   }
   if (channels_.size() >= 65535) throw std::invalid_argument("McapWriter: more than 65535 channels");
   const auto id = static_cast<std::uint16_t>(channels_.size());

@@ -43,8 +43,7 @@ class McapWriter {
   // Returns the channel id (0, 1, ...). `schema_id` 0 means "no schema".
   std::uint16_t AddChannel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
                            const std::map<std::string, std::string>& metadata = {});
-  void Write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
-             std::string_view data);
+  void Write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::uint64_t publish_time_ns, std::string_view data);
   // Writes the last chunk, the summary and the footer. Required; the
   // destructor does not do it.
   void Close();

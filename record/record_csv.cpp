@@ -4,8 +4,8 @@
 #include <charconv>
 #include <stdexcept>
 
-#include "record/record_reader.hpp"
 #include "record/reader_impl.hpp"
+#include "record/record_reader.hpp"
 
 namespace uavsim::record {
 namespace {

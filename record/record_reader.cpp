@@ -254,9 +254,9 @@ std::optional<ComputeMax> RecordReader::MaxComputeUs(std::int64_t run_id) const 
 }
 
 const std::vector<std::string>& RecordReader::Tables() {
-  static const std::vector<std::string> kTables = {"meta",   "runs",      "agents",   "states", "separations",
-                                                   "events", "decisions", "commands", "pairs",  "gaps",
-                                                   "monitor_notes"};
+  static const std::vector<std::string> kTables = {"meta",        "runs",   "agents",       "states",
+                                                   "separations", "events", "decisions",    "commands",
+                                                   "pairs",       "gaps",   "monitor_notes"};
   return kTables;
 }
 

@@ -63,9 +63,9 @@ struct AgentRow {
 // What the monitor counted about a distributed run beyond the outcome
 // (table monitor_notes; absent for in-process runs and older records).
 struct MonitorNotes {
-  double wall_time_s = 0.0;      // the world's wall time of the run
+  double wall_time_s = 0.0;       // the world's wall time of the run
   std::uint32_t agents_lost = 0;  // agents the world declared lost
-  std::string rejected_samples;  // the monitor's validation counters, e.g. "none", "stale-step 2"
+  std::string rejected_samples;   // the monitor's validation counters, e.g. "none", "stale-step 2"
 };
 
 // One row of the separations table.
@@ -101,7 +101,7 @@ class RecordReader {
 
   std::vector<RunRow> Runs() const;  // run_id order
   RunRow Run(std::int64_t run_id) const;
-  std::vector<AgentRow> Agents(std::int64_t run_id) const;            // agent order
+  std::vector<AgentRow> Agents(std::int64_t run_id) const;             // agent order
   std::vector<core::PairSeparation> Pairs(std::int64_t run_id) const;  // (a, b) order
   std::vector<core::Event> Events(std::int64_t run_id) const;          // step order
   std::vector<GapRow> Gaps(std::int64_t run_id) const;

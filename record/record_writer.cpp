@@ -49,8 +49,8 @@ std::string UtcNowIso8601() {
   std::tm tm{};
   gmtime_r(&secs, &tm);
   char buf[80];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1,
-                tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
   return buf;
 }
 
@@ -80,8 +80,7 @@ struct RecordWriter::Impl {
         insert_gap(db, "INSERT INTO gaps VALUES (?, ?, ?, ?)") {}
 };
 
-RecordWriter::RecordWriter(const std::string& path, WriterOptions options)
-    : path_(path), options_(std::move(options)) {
+RecordWriter::RecordWriter(const std::string& path, WriterOptions options) : path_(path), options_(std::move(options)) {
   if (options_.commit_every_steps < 1) {
     throw std::invalid_argument("RecordWriter: commit_every_steps must be >= 1, got 0");
   }
@@ -132,7 +131,8 @@ std::int64_t RecordWriter::BeginRun(const core::Scenario& scenario, const RunInf
   Begin();
   Database& db = impl_->db;
   std::uint32_t waypoints_total = 0;
-  for (const core::AgentSpec& a : scenario.agents) waypoints_total += static_cast<std::uint32_t>(a.waypoints_enu_m.size());
+  for (const core::AgentSpec& a : scenario.agents)
+    waypoints_total += static_cast<std::uint32_t>(a.waypoints_enu_m.size());
   Statement run(db,
                 "INSERT INTO runs (scenario, config_yaml, seed, perturbed, source, source_run_id, software_version, "
                 "git_revision, dt_s, agent_count, started_at, status, waypoints_total) "
@@ -162,15 +162,16 @@ void RecordWriter::ResumeRun(std::int64_t run_id, const core::Scenario& scenario
                              const std::vector<core::AgentState>& last_states) {
   Statement q(impl_->db, "SELECT status FROM runs WHERE run_id = ?");
   q.Bind(1, run_id);
-  if (!q.Step()) throw std::invalid_argument("RecordWriter::ResumeRun: run " + std::to_string(run_id) + " is not in " + path_);
+  if (!q.Step())
+    throw std::invalid_argument("RecordWriter::ResumeRun: run " + std::to_string(run_id) + " is not in " + path_);
   const std::string status = q.Text(0);
   if (status != "running") {
     throw std::invalid_argument("RecordWriter::ResumeRun: run " + std::to_string(run_id) + " is " + status +
                                 ", not running");
   }
   if (last_states.size() != scenario.agents.size()) {
-    throw std::invalid_argument("RecordWriter::ResumeRun: " + std::to_string(last_states.size()) +
-                                " last states for " + std::to_string(scenario.agents.size()) + " agents");
+    throw std::invalid_argument("RecordWriter::ResumeRun: " + std::to_string(last_states.size()) + " last states for " +
+                                std::to_string(scenario.agents.size()) + " agents");
   }
   runs_[run_id] = OpenRun{scenario, last_step, last_step, last_states};
 }
@@ -189,7 +190,8 @@ void RecordWriter::AddStep(std::int64_t run_id, const core::StepRecord& rec) {
                                   std::to_string(rec.states[i].id) + " at index " + std::to_string(i));
     }
   }
-  if ((!rec.compute_us.empty() && rec.compute_us.size() != n) || (!rec.decisions.empty() && rec.decisions.size() != n)) {
+  if ((!rec.compute_us.empty() && rec.compute_us.size() != n) ||
+      (!rec.decisions.empty() && rec.decisions.size() != n)) {
     throw std::invalid_argument("RecordWriter::AddStep: step " + std::to_string(rec.step) +
                                 ": compute_us and decisions must be empty or hold one entry per agent");
   }
@@ -242,8 +244,12 @@ void RecordWriter::AddStep(std::int64_t run_id, const core::StepRecord& rec) {
       q.Bind(1, run_id).Bind(2, step).Bind(3, static_cast<std::int64_t>(i)).Bind(4, AsSqlInt(o.obstacle_id));
       q.Bind(5, std::int64_t{o.tracked}).Bind(6, std::int64_t{o.threat}).Bind(7, std::int64_t{o.conflict});
       q.Bind(8, std::int64_t{o.head_on}).Bind(9, std::int64_t{o.used});
-      const auto lo = [](const core::Interval& x) { return x.IsEmpty() ? std::nullopt : std::optional<double>(x.lo()); };
-      const auto hi = [](const core::Interval& x) { return x.IsEmpty() ? std::nullopt : std::optional<double>(x.hi()); };
+      const auto lo = [](const core::Interval& x) {
+        return x.IsEmpty() ? std::nullopt : std::optional<double>(x.lo());
+      };
+      const auto hi = [](const core::Interval& x) {
+        return x.IsEmpty() ? std::nullopt : std::optional<double>(x.hi());
+      };
       q.BindOpt(10, lo(o.tau_s)).BindOpt(11, hi(o.tau_s)).BindOpt(12, lo(o.r_res_m)).BindOpt(13, hi(o.r_res_m));
       q.Run();
     }
@@ -275,7 +281,11 @@ void RecordWriter::SetMonitorNotes(std::int64_t run_id, const MonitorNotes& note
   Find(run_id, "SetMonitorNotes");
   Begin();
   Statement s(impl_->db, "INSERT OR REPLACE INTO monitor_notes VALUES (?, ?, ?, ?)");
-  s.Bind(1, run_id).Bind(2, notes.wall_time_s).Bind(3, AsSqlInt(notes.agents_lost)).Bind(4, notes.rejected_samples).Run();
+  s.Bind(1, run_id)
+      .Bind(2, notes.wall_time_s)
+      .Bind(3, AsSqlInt(notes.agents_lost))
+      .Bind(4, notes.rejected_samples)
+      .Run();
 }
 
 void RecordWriter::MarkGap(std::int64_t run_id, std::uint64_t from_step, std::uint64_t to_step,

@@ -43,14 +43,14 @@ struct WriterOptions {
 
 // What a run is, known before it starts.
 struct RunInfo {
-  std::string config_yaml;       // full effective configuration (loader::ScenarioToYaml)
+  std::string config_yaml;  // full effective configuration (loader::ScenarioToYaml)
   std::uint64_t seed = 0;
-  bool perturbed = false;        // initial states perturbed from the seed (Monte Carlo)
+  bool perturbed = false;             // initial states perturbed from the seed (Monte Carlo)
   std::string source = "in-process";  // "in-process" or "distributed"
-  std::string source_run_id;     // the world's run id in distributed runs; empty = none
+  std::string source_run_id;          // the world's run id in distributed runs; empty = none
   std::string software_version;
   std::string git_revision;
-  std::string started_at;        // ISO-8601; empty = the writer's clock
+  std::string started_at;  // ISO-8601; empty = the writer's clock
 };
 
 // The current UTC time as ISO-8601 with milliseconds.

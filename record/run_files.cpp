@@ -84,8 +84,8 @@ std::string SummaryJson(const RecordReader& reader, std::int64_t run_id) {
     << ",\n  \"seed\": " << run.seed << ",\n  \"steps\": " << o.steps << ",\n  \"duration_s\": " << Num(o.duration_s)
     << ",\n  \"wall_time_s\": " << Num(notes ? notes->wall_time_s : 0.0) << ",\n  \"collisions\": " << o.collisions
     << ",\n  \"waypoints_reached\": " << o.waypoints_reached << ",\n  \"waypoints_total\": " << run.waypoints_total
-    << ",\n  \"end_reason\": \"" << (run.outcome ? o.end_reason : run.status) << "\",\n  \"agents_lost\": "
-    << (notes ? notes->agents_lost : 0u) << ",\n  \"state_hash\": \"" << o.state_hash
+    << ",\n  \"end_reason\": \"" << (run.outcome ? o.end_reason : run.status)
+    << "\",\n  \"agents_lost\": " << (notes ? notes->agents_lost : 0u) << ",\n  \"state_hash\": \"" << o.state_hash
     << "\",\n  \"rejected_samples\": " << Quoted(notes ? notes->rejected_samples : "none")
     << ",\n  \"separation_gaps\": [";
   const std::vector<GapRow> gaps = reader.Gaps(run_id);

@@ -69,9 +69,7 @@ Statement& Statement::BindNull(int i) {
   return *this;
 }
 
-Statement& Statement::BindOpt(int i, const std::optional<double>& v) {
-  return v ? Bind(i, *v) : BindNull(i);
-}
+Statement& Statement::BindOpt(int i, const std::optional<double>& v) { return v ? Bind(i, *v) : BindNull(i); }
 
 bool Statement::Step() {
   const int rc = sqlite3_step(stmt_);

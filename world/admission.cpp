@@ -47,9 +47,8 @@ void Admission::OnJoin(const wire::Join& j, const std::string& from, const std::
   log_.trace("join sample from {}", p.prefix);
   if (is_new) {
     p.join_order = next_order_++;
-    log_.info("{} joined: {} (host {}, pid {}{})", j.role() == wire::ROLE_AGENT ? "agent" : "monitor",
-              p.instance_id, p.host, p.pid,
-              p.requested_slot >= 0 ? ", slot " + std::to_string(p.requested_slot) : "");
+    log_.info("{} joined: {} (host {}, pid {}{})", j.role() == wire::ROLE_AGENT ? "agent" : "monitor", p.instance_id,
+              p.host, p.pid, p.requested_slot >= 0 ? ", slot " + std::to_string(p.requested_slot) : "");
   }
   by_handle_[instance] = p.instance_id;
 }
@@ -62,8 +61,7 @@ void Admission::OnLeft(const std::string& instance) {
   by_handle_.erase(it);
 }
 
-std::vector<Peer> Admission::Ready(wire::Role role,
-                                   const std::function<bool(const std::string&)>& reachable) const {
+std::vector<Peer> Admission::Ready(wire::Role role, const std::function<bool(const std::string&)>& reachable) const {
   std::vector<Peer> out;
   for (const auto& kv : peers_) {
     const Peer& p = kv.second;

@@ -23,7 +23,7 @@ struct Peer {
   std::uint32_t pid = 0;
   std::int32_t requested_slot = -1;
   bool idle = true;
-  std::string prefix;          // participant GUID prefix (from the join sample)
+  std::string prefix;  // participant GUID prefix (from the join sample)
   std::uint64_t join_order = 0;
 };
 
@@ -48,7 +48,7 @@ class Admission {
 
  private:
   spdlog::logger& log_;
-  std::map<std::string, Peer> peers_;  // by instance id
+  std::map<std::string, Peer> peers_;             // by instance id
   std::map<std::string, std::string> by_handle_;  // join instance handle -> instance id
   std::uint64_t next_order_ = 0;
 };

@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "run seed (default: the scenario's seed)")->check(CLI::NonNegativeNumber);
   app.add_option("--runs", options.runs, "runs in a row, seeds seed, seed+1, ...")->check(CLI::PositiveNumber);
   app.add_flag("--perturb", options.perturb, "apply the scenario's Monte-Carlo perturbation");
-  app.add_option("--agents", agents, "agent processes (default: the scenario's agent count; fewer flies the "
-                                     "first N agents of the scenario)")
+  app.add_option("--agents", agents,
+                 "agent processes (default: the scenario's agent count; fewer flies the "
+                 "first N agents of the scenario)")
       ->check(CLI::PositiveNumber);
   app.add_option("--monitors", options.monitors, "monitors to wait for before starting");
   app.add_option("--mode", mode, "fast (as fast as the barrier allows) or realtime (paced at dt/speed)")
@@ -63,8 +64,8 @@ int main(int argc, char** argv) {
     const auto count = static_cast<std::uint32_t>(scenario.agents.size());
     options.agents = agents.value_or(count);
     if (options.agents > count) {
-      std::fprintf(stderr, "%s: --agents %u but the scenario has %u agents\n", scenario_path.c_str(),
-                   options.agents, count);
+      std::fprintf(stderr, "%s: --agents %u but the scenario has %u agents\n", scenario_path.c_str(), options.agents,
+                   count);
       return uavsim::dds::kExitUsage;
     }
     scenario.agents.resize(options.agents);

@@ -69,13 +69,13 @@ bool WorldNode::WaitForPeers(std::vector<Peer>& agents) {
       return true;
     }
     if (stop().requested() || Clock::now() >= deadline) {
-      log().error("{}: {} of {} agents joined and ready ({} announced), {} of {} monitors",
-                  stop().requested() ? "interrupted" : "join timeout after " + std::to_string(options_.join_timeout_s) + " s",
-                  agents.size(), options_.agents, admission_.Count(wire::ROLE_AGENT), monitors.size(),
-                  options_.monitors);
-      std::printf("%s\n", core::FormatReport(core::WorldJoinFailedReport{agents.size(), options_.agents, monitors.size(),
-                                                                          options_.monitors})
-                                .c_str());
+      log().error(
+          "{}: {} of {} agents joined and ready ({} announced), {} of {} monitors",
+          stop().requested() ? "interrupted" : "join timeout after " + std::to_string(options_.join_timeout_s) + " s",
+          agents.size(), options_.agents, admission_.Count(wire::ROLE_AGENT), monitors.size(), options_.monitors);
+      std::printf("%s\n", core::FormatReport(core::WorldJoinFailedReport{agents.size(), options_.agents,
+                                                                         monitors.size(), options_.monitors})
+                              .c_str());
       std::fflush(stdout);
       return false;
     }
@@ -144,8 +144,8 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
       if (!bad && source != slot_prefix_[s.agent_id()]) bad = dds::Reject::kForeignWriter;
       if (bad) {
         node_.Reject(run_rejects_, *bad, source, "state", "",
-                     fmt::format(": agent {}, run {}, step {}; expected step {}", s.agent_id(),
-                                 core::Hex16(s.run_id()), s.step(), step));
+                     fmt::format(": agent {}, run {}, step {}; expected step {}", s.agent_id(), core::Hex16(s.run_id()),
+                                 s.step(), step));
         return;
       }
       if (have[s.agent_id()] || std::find(expect.begin(), expect.end(), s.agent_id()) == expect.end()) return;

@@ -19,8 +19,8 @@
 #include <spdlog/logger.h>
 
 #include "core/run_tracker.hpp"
-#include "core/sensed_snapshot.hpp"
 #include "core/scenario.hpp"
+#include "core/sensed_snapshot.hpp"
 #include "dds/node.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
@@ -31,23 +31,23 @@ namespace uavsim::world {
 struct WorldOptions {
   dds::NodeOptions node;
   std::uint64_t seed = 0;
-  std::uint32_t runs = 1;          // runs in a row (seed, seed+1, ...)
+  std::uint32_t runs = 1;  // runs in a row (seed, seed+1, ...)
   bool perturb = false;
-  std::uint32_t agents = 0;        // agent processes (= scenario agents used)
-  std::uint32_t monitors = 0;      // monitors to wait for before starting
+  std::uint32_t agents = 0;    // agent processes (= scenario agents used)
+  std::uint32_t monitors = 0;  // monitors to wait for before starting
   bool realtime = false;
-  double speed = 1.0;              // real-time factor (ticks every dt/speed)
+  double speed = 1.0;  // real-time factor (ticks every dt/speed)
   double join_timeout_s = 30.0;
-  double start_timeout_s = 10.0;   // for every agent's state 0 after assignment
+  double start_timeout_s = 10.0;  // for every agent's state 0 after assignment
   // An active agent silent past the deadline is lost: lost_deadline_s while
   // steps are fast, lost_deadline_factor x the slowest of the last 64 steps
   // when the machine is slow, at most lost_deadline_max_s (core::LossDeadline).
   double lost_deadline_s = 1.5;
   double lost_deadline_factor = 10.0;
   double lost_deadline_max_s = 60.0;
-  bool hub_delivery = true;        // false: peer-to-peer (every agent reads every state)
-  bool keep_agents = false;        // no shutdown command at exit
-  bool progress = false;           // "progress K TOTAL" lines on stdout
+  bool hub_delivery = true;  // false: peer-to-peer (every agent reads every state)
+  bool keep_agents = false;  // no shutdown command at exit
+  bool progress = false;     // "progress K TOTAL" lines on stdout
 };
 
 class WorldNode {
@@ -69,8 +69,8 @@ class WorldNode {
   // silent past `deadline` (or whose participant is gone) come back in
   // `missing`. Returns false if interrupted.
   bool Collect(std::uint64_t run_id, std::uint64_t step, const std::vector<std::uint32_t>& expect,
-               Clock::time_point deadline, std::vector<core::AgentState>& got,
-               std::vector<std::uint32_t>& missing, std::vector<double>& compute_s);
+               Clock::time_point deadline, std::vector<core::AgentState>& got, std::vector<std::uint32_t>& missing,
+               std::vector<double>& compute_s);
   // `sensed` (hub delivery, step ticks only): the snapshot of step k.
   void PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s, const std::vector<std::uint32_t>& active,
                    wire::TickCommand command, const std::vector<core::SensedAgent>& sensed = {});

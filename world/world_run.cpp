@@ -71,8 +71,10 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
   }
   for (const auto& s : got) {
     if (s != initial[s.id]) {
-      log().error("agent {} started from a state different from the world's: the scenario YAML does not "
-                  "round-trip exactly; run aborted", s.id);
+      log().error(
+          "agent {} started from a state different from the world's: the scenario YAML does not "
+          "round-trip exactly; run aborted",
+          s.id);
       lockstep.Abort();
       PublishTick(run_id, 0, 0.0, {}, wire::TICK_END);
       return dds::kExitStartFailed;
@@ -114,9 +116,10 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
     // nothing about how slow the machine is.
     if (missing.empty()) deadline.Observe(std::chrono::duration<double>(Clock::now() - ticked_at).count());
     for (std::uint32_t id : missing) {
-      log().warn("agent {}: no state {} within {:.2f} s of tick {} (loss deadline: floor {:.2f} s, slowest recent "
-                 "step {:.3f} s)",
-                 id, k + 1, deadline_s, k, options_.lost_deadline_s, deadline.slowest_recent_s());
+      log().warn(
+          "agent {}: no state {} within {:.2f} s of tick {} (loss deadline: floor {:.2f} s, slowest recent "
+          "step {:.3f} s)",
+          id, k + 1, deadline_s, k, options_.lost_deadline_s, deadline.slowest_recent_s());
     }
     for (std::uint32_t id : missing) {
       PublishEvents(run_id, {lockstep.MarkLost(id)});
@@ -148,14 +151,16 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
   outcome_writer_->Write(dds::ToWire(outcome, run_id, wall_s, lost));
 
   const double steps_per_s = wall_s > 0 ? static_cast<double>(outcome.steps) / wall_s : 0.0;
-  log().info("run {:016x} ended ({}): {} steps, {:.2f} s simulated, {} collisions, way-points {}/{}, "
-             "{} lost, state hash {:016x}, {:.3f} s wall ({:.0f} steps/s)",
-             run_id, core::ToString(outcome.end_reason), outcome.steps, outcome.duration_s, outcome.collisions,
-             outcome.waypoints_reached, outcome.waypoints_total, lost, outcome.state_hash, wall_s, steps_per_s);
-  log().info("run {:016x}: rejected state samples: {} (from {} sources); {} delivery, longest loss deadline "
-             "{:.2f} s",
-             run_id, run_rejects_.Summary(), run_rejects_.sources(), options_.hub_delivery ? "hub" : "peer-to-peer",
-             longest_deadline_s);
+  log().info(
+      "run {:016x} ended ({}): {} steps, {:.2f} s simulated, {} collisions, way-points {}/{}, "
+      "{} lost, state hash {:016x}, {:.3f} s wall ({:.0f} steps/s)",
+      run_id, core::ToString(outcome.end_reason), outcome.steps, outcome.duration_s, outcome.collisions,
+      outcome.waypoints_reached, outcome.waypoints_total, lost, outcome.state_hash, wall_s, steps_per_s);
+  log().info(
+      "run {:016x}: rejected state samples: {} (from {} sources); {} delivery, longest loss deadline "
+      "{:.2f} s",
+      run_id, run_rejects_.Summary(), run_rejects_.sources(), options_.hub_delivery ? "hub" : "peer-to-peer",
+      longest_deadline_s);
   core::WorldOutcomeReport report = core::OutcomeReportOf(outcome, run_id, lost, wall_s, run_rejects_.total());
   report.seed = seed;
   std::printf("%s\n", core::FormatReport(report).c_str());

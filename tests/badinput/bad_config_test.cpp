@@ -22,8 +22,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -57,8 +57,7 @@ std::string Slurp(const fs::path& p) {
 
 // Runs `argv` in `cwd` with UAVSIM_BIN_DIR=`bin_dir`, stdout and stderr to
 // files; killed (and the test failed) after 60 s.
-Result Run(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& bin_dir,
-           const fs::path& io_dir) {
+Result Run(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& bin_dir, const fs::path& io_dir) {
   const fs::path out_path = io_dir / "stdout";
   const fs::path err_path = io_dir / "stderr";
   const pid_t pid = ::fork();
@@ -340,7 +339,8 @@ TEST_P(BadScenarioFile, OneLineExit2NothingWrittenNothingStarted) {
   EXPECT_TRUE(box.Started().empty()) << "started before the error: " << Joined(box.Started());
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, BadScenarioFile, testing::Combine(testing::ValuesIn(ScenarioCases()), testing::ValuesIn(Modes())),
+INSTANTIATE_TEST_SUITE_P(Table, BadScenarioFile,
+                         testing::Combine(testing::ValuesIn(ScenarioCases()), testing::ValuesIn(Modes())),
                          [](const testing::TestParamInfo<std::tuple<Case, Mode>>& info) {
                            return Label(std::get<0>(info.param).file) + "_" + ModeName(std::get<1>(info.param));
                          });
@@ -387,8 +387,8 @@ class BadChecksFile : public testing::TestWithParam<Case> {
  protected:
   static void SetUpTestSuite() {
     record_box_ = new Sandbox();
-    const Result r = record_box_->Run(
-        {kUavsim, "run", "--in-process", kCases + "/valid_scenario.yaml", "--record", "record.db"});
+    const Result r =
+        record_box_->Run({kUavsim, "run", "--in-process", kCases + "/valid_scenario.yaml", "--record", "record.db"});
     ASSERT_EQ(r.rc, 0) << r.err;
   }
   static void TearDownTestSuite() {

@@ -51,8 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t begin = 0;
     while (begin <= what.size()) {
       const std::size_t end = std::min(what.find('\n', begin), what.size());
-      Require(StartsWithPlace(what.substr(begin, end - begin)), "error line without file:line:column",
-              what);
+      Require(StartsWithPlace(what.substr(begin, end - begin)), "error line without file:line:column", what);
       begin = end + 1;
     }
     return 0;

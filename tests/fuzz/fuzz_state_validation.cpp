@@ -76,8 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       Require(s.status() <= 2, "accepted a bad status");
       Require(std::isfinite(s.compute_time_s()), "accepted a non-finite compute time");
       const core::AgentState c = dds::FromWire(s);
-      Require(Finite(c.position_enu_m) && Finite(c.velocity_enu_mps) && Finite(c.attitude_rad) &&
-                  Finite(c.rates_radps),
+      Require(Finite(c.position_enu_m) && Finite(c.velocity_enu_mps) && Finite(c.attitude_rad) && Finite(c.rates_radps),
               "accepted a non-finite state");
       break;
     }

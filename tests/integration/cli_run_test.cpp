@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <set>
 #include <string>
-#include <vector>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -66,7 +66,8 @@ std::string Joined(const std::vector<std::string>& v) {
 struct Launcher {
   std::string dir;
   std::unique_ptr<cli::ChildProcess> proc;
-  Launcher(const std::string& name, const std::vector<std::string>& args) : dir(std::string(UAVSIM_TEST_OUT_DIR) + "/" + name) {
+  Launcher(const std::string& name, const std::vector<std::string>& args)
+      : dir(std::string(UAVSIM_TEST_OUT_DIR) + "/" + name) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::vector<std::string> a{"run"};

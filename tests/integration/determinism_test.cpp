@@ -48,9 +48,13 @@ void ExpectSameHash(const std::string& name, int domain) {
 }
 
 // Domain ids come from tests/domains.cmake (uavsim run picks 1..99).
-TEST(DistributedDeterminism, S1IntersectionMatchesInProcess) { ExpectSameHash("s1_intersection", UAVSIM_DOMAIN_DETERMINISM_S1); }
+TEST(DistributedDeterminism, S1IntersectionMatchesInProcess) {
+  ExpectSameHash("s1_intersection", UAVSIM_DOMAIN_DETERMINISM_S1);
+}
 TEST(DistributedDeterminism, S2HeadOnMatchesInProcess) { ExpectSameHash("s2_head_on", UAVSIM_DOMAIN_DETERMINISM_S2); }
-TEST(DistributedDeterminism, S3ConcentricMatchesInProcess) { ExpectSameHash("s3_concentric", UAVSIM_DOMAIN_DETERMINISM_S3); }
+TEST(DistributedDeterminism, S3ConcentricMatchesInProcess) {
+  ExpectSameHash("s3_concentric", UAVSIM_DOMAIN_DETERMINISM_S3);
+}
 
 }  // namespace
 }  // namespace uavsim::itest
@@ -76,8 +80,8 @@ TEST(DistributedDeterminism, LongLivedAgentsServePerturbedRunsInARow) {
   for (std::uint64_t seed = 7; seed < 10; ++seed) {
     const auto reference = core::RunInProcess(scenario, seed, options);
     EXPECT_NE(out.find("seed=" + std::to_string(seed) + " "), std::string::npos) << out;
-    EXPECT_NE(out.find("state_hash=" + Hex(reference.outcome.state_hash)), std::string::npos)
-        << "seed " << seed << "\n" << out;
+    EXPECT_NE(out.find("state_hash=" + Hex(reference.outcome.state_hash)), std::string::npos) << "seed " << seed << "\n"
+                                                                                              << out;
   }
   EXPECT_TRUE(nodes.WaitAll(10.0));
 }

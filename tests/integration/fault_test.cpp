@@ -3,8 +3,8 @@
 // a killed world makes agents and monitor exit by themselves; a bad scenario
 // and missing agents fail the world cleanly.
 #include <algorithm>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -55,7 +55,9 @@ TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
   const record::RecordReader reader(nodes.record_path());
   const std::int64_t id = RecordRunOf(reader, outcome.at("run"));
   const std::vector<core::Event> events = reader.Events(id);
-  EXPECT_EQ(std::count_if(events.begin(), events.end(), [](const core::Event& e) { return e.type == core::EventType::kLost; }), 1);
+  EXPECT_EQ(std::count_if(events.begin(), events.end(),
+                          [](const core::Event& e) { return e.type == core::EventType::kLost; }),
+            1);
   const std::optional<record::MonitorNotes> notes = reader.Notes(id);
   ASSERT_TRUE(notes);
   EXPECT_EQ(notes->agents_lost, 1u);

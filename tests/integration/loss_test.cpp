@@ -30,8 +30,7 @@ void LossyRun(const std::string& name, int percent, int domain) {
   ASSERT_TRUE(world.WaitFor(100.0)) << "world still running after 100 s";
   EXPECT_EQ(world.exit_code(), 0) << nodes.StderrOf(world);
   const std::string world_err = nodes.StderrOf(world);
-  EXPECT_NE(world_err.find("lossy test transport: " + std::to_string(percent) + " %"), std::string::npos)
-      << world_err;
+  EXPECT_NE(world_err.find("lossy test transport: " + std::to_string(percent) + " %"), std::string::npos) << world_err;
   const auto outcome = OutcomeOf(nodes.StdoutOf(world));
   ASSERT_FALSE(outcome.empty()) << nodes.StdoutOf(world) << world_err;
   EXPECT_EQ(outcome.at("state_hash"), Hex(reference.outcome.state_hash));

@@ -88,14 +88,13 @@ Nodes::~Nodes() {
 cli::ChildProcess& Nodes::Start(const std::string& name, const std::string& exe, std::vector<std::string> args) {
   const std::string stem = dir_ + "/" + name + "-" + std::to_string(procs_.size());
   const std::string path = exe.rfind('/', 0) == 0 ? exe : BinDir() + "/" + exe;
-  procs_.push_back(std::make_unique<cli::ChildProcess>(name, path, args, false, stem + ".out",
-                                                       stem + ".err"));
+  procs_.push_back(std::make_unique<cli::ChildProcess>(name, path, args, false, stem + ".out", stem + ".err"));
   stem_[procs_.back().get()] = stem;
   return *procs_.back();
 }
 
 cli::ChildProcess& Nodes::StartProgram(const std::string& name, const std::string& path,
-                                      const std::vector<std::string>& args) {
+                                       const std::vector<std::string>& args) {
   return Start(name, path, args);
 }
 

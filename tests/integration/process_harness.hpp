@@ -20,8 +20,8 @@
 
 namespace uavsim::itest {
 
-std::string BinDir();       // where the node executables are
-std::string SourceDir();    // the source tree (scenarios, profiles)
+std::string BinDir();                           // where the node executables are
+std::string SourceDir();                        // the source tree (scenarios, profiles)
 std::string Scenario(const std::string& name);  // config/scenarios/<name>.yaml
 // 16 lower-case hex digits, as uavsim prints state hashes.
 std::string Hex(std::uint64_t v);

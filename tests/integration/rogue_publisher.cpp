@@ -15,8 +15,8 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <vector>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 

@@ -52,7 +52,8 @@ void RogueRun(const std::string& name, int domain, bool p2p) {
   cli::ChildProcess& rogue = nodes.StartProgram(
       "rogue", UAVSIM_ROGUE, {"--domain", std::to_string(domain), "--rounds", "40", "--timeout-s", "60"});
   // Paced (ticks every dt/10) so the rogue's samples arrive during the run.
-  std::vector<std::string> world_args{"--monitors", "1", "--join-timeout-s", "20", "--mode", "realtime", "--speed", "10"};
+  std::vector<std::string> world_args{"--monitors", "1",        "--join-timeout-s", "20",
+                                      "--mode",     "realtime", "--speed",          "10"};
   if (p2p) world_args.insert(world_args.end(), {"--delivery", "p2p"});
   cli::ChildProcess& world = nodes.StartWorld(Scenario(name), world_args);
   ASSERT_TRUE(world.WaitFor(60.0)) << "world still running after 60 s";
@@ -87,9 +88,9 @@ void RogueRun(const std::string& name, int domain, bool p2p) {
     EXPECT_EQ(agent->exit_code(), 0) << nodes.StderrOf(*agent);
     const std::string err = nodes.StderrOf(*agent);
     if (p2p) {
-      ExpectKinds("agent", LineWith(err, "rejected samples:"),
-                  {"non-finite", "wrong-run", "stale-step", "future-step", "unknown-agent", "foreign-writer",
-                   "oversized"});
+      ExpectKinds(
+          "agent", LineWith(err, "rejected samples:"),
+          {"non-finite", "wrong-run", "stale-step", "future-step", "unknown-agent", "foreign-writer", "oversized"});
     } else {
       ExpectKinds("agent", LineWith(err, "rejected samples:"), {"oversized"});
     }

@@ -84,8 +84,9 @@ static void write_state(FILE* f, const uavsim_wire_State* s) {
 }
 
 static void write_outcome(FILE* f, const uavsim_wire_Outcome* o) {
-  fprintf(f, "O %016" PRIx64 " %" PRIu64 " %" PRIu32 " %" PRIu32 " %" PRIu32 " %u %016" PRIx64 " %" PRIu32
-             " %" PRIu32 " %" PRIu32 " %s\n",
+  fprintf(f,
+          "O %016" PRIx64 " %" PRIu64 " %" PRIu32 " %" PRIu32 " %" PRIu32 " %u %016" PRIx64 " %" PRIu32 " %" PRIu32
+          " %" PRIu32 " %s\n",
           o->run_id, o->steps, o->collisions, o->waypoints_reached, o->waypoints_total, (unsigned)o->end_reason,
           o->state_hash, o->agents_lost, o->pairs._length, o->agents._length, o->scenario ? o->scenario : "");
 }

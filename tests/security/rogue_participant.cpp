@@ -122,19 +122,20 @@ int Run(const dds::NodeOptions& node, double duration_s, bool exit_on_assign, bo
       t.command(wire::TICK_SHUTDOWN);
       tick_writer->Write(t);
     }
-    const std::array<int, 5> now{others(join_writer.matched()), others(state_writer.matched()),
-                                 others(ticks.matched()), others(assigns.matched()), others(states.matched())};
+    const std::array<int, 5> now{others(join_writer.matched()), others(state_writer.matched()), others(ticks.matched()),
+                                 others(assigns.matched()), others(states.matched())};
     for (std::size_t i = 0; i < now.size(); ++i) c.matched[i] = std::max(c.matched[i], now[i]);
     // Every 20 ms, whatever wakes us up (its own states do).
     const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
     while (!stop.requested() && std::chrono::steady_clock::now() < next) wakeup.WaitUntil(next);
   }
-  std::printf("rogue: ticks=%llu assigns_to_me=%llu assigns_seen=%llu states_seen=%llu states_written=%llu "
-              "matched join_writer=%d state_writer=%d tick_reader=%d assign_reader=%d state_reader=%d\n",
-              static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.assigns_to_me),
-              static_cast<unsigned long long>(c.assigns_seen), static_cast<unsigned long long>(c.states_seen),
-              static_cast<unsigned long long>(c.states_written), c.matched[0], c.matched[1], c.matched[2],
-              c.matched[3], c.matched[4]);
+  std::printf(
+      "rogue: ticks=%llu assigns_to_me=%llu assigns_seen=%llu states_seen=%llu states_written=%llu "
+      "matched join_writer=%d state_writer=%d tick_reader=%d assign_reader=%d state_reader=%d\n",
+      static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.assigns_to_me),
+      static_cast<unsigned long long>(c.assigns_seen), static_cast<unsigned long long>(c.states_seen),
+      static_cast<unsigned long long>(c.states_written), c.matched[0], c.matched[1], c.matched[2], c.matched[3],
+      c.matched[4]);
   std::fflush(stdout);
   return 0;
 }

@@ -23,9 +23,8 @@ namespace fs = std::filesystem;
 class SecurityDir : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("uavsim_security_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("uavsim_security_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     for (const char* f : {"identity_ca.pem", "permissions_ca.pem", "governance.p7s"}) Touch(dir_ / f);
     for (const char* id : {"world", "agent", "agent-3"}) {

@@ -17,14 +17,14 @@ TEST(ShmCleaner, RemovesOnlyWhatIsAttributable) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   auto touch = [&](const std::string& n) { std::ofstream(dir + "/" + n) << "x"; };
-  touch("fastrtps_port7400");                 // domain 0: not ours, and old
-  const cli::ShmCleaner cleaner(1, dir);      // domain 1: ports 7650..7899
-  touch("fastrtps_port7660");                 // ours
-  touch("sem.fastrtps_port7661_mutex");       // ours
-  touch("fastrtps_port7410");                 // another domain's
+  touch("fastrtps_port7400");                                             // domain 0: not ours, and old
+  const cli::ShmCleaner cleaner(1, dir);                                  // domain 1: ports 7650..7899
+  touch("fastrtps_port7660");                                             // ours
+  touch("sem.fastrtps_port7661_mutex");                                   // ours
+  touch("fastrtps_port7410");                                             // another domain's
   touch("fast_datasharing_01.0f.78.fd.39.30.aa.bb.00.00.00.00_0.0.3.3");  // pid 0x3039 = 12345
   touch("fast_datasharing_01.0f.78.fd.3a.30.aa.bb.00.00.00.00_0.0.3.3");  // pid 12346: not a child
-  touch("fastrtps_0123456789abcdef");         // unlocked segment
+  touch("fastrtps_0123456789abcdef");                                     // unlocked segment
   touch("fastrtps_0123456789abcdef_el");
   const auto removed = cleaner.Clean({12345});
   EXPECT_EQ(removed.size(), 5u);

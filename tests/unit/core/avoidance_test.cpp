@@ -38,11 +38,11 @@ TEST(EvaluateObstacle, Eqs4To11ByHand) {
   ObstacleInput ob{IVec3(Eigen::Vector3d(3, 100, 0)), IVec3(Eigen::Vector3d(0, -36, 0)), Interval(2.5)};
   OwnInput own{IVec3(Eigen::Vector3d(0, 18, 0)), 2.5};
   const AvoidanceResult r = EvaluateObstacle(ob, own, PointConfig());
-  EXPECT_NEAR(r.tau_s.Mid(), 100.0 / 36.0, 1e-12);          // Eq. 5
-  EXPECT_NEAR(r.miss_m.x.Mid(), 3.0, 1e-12);                // Eq. 4: r_m = S + c tau
+  EXPECT_NEAR(r.tau_s.Mid(), 100.0 / 36.0, 1e-12);  // Eq. 5
+  EXPECT_NEAR(r.miss_m.x.Mid(), 3.0, 1e-12);        // Eq. 4: r_m = S + c tau
   EXPECT_NEAR(r.miss_m.y.Mid(), 0.0, 1e-12);
-  EXPECT_NEAR(r.r_safe_m.Mid(), 2.5 + 1.2 * 2.5, 1e-12);    // Eq. 6
-  EXPECT_NEAR(r.r_res_m.Mid(), 5.5 - 3.0, 1e-12);           // Eq. 7
+  EXPECT_NEAR(r.r_safe_m.Mid(), 2.5 + 1.2 * 2.5, 1e-12);  // Eq. 6
+  EXPECT_NEAR(r.r_res_m.Mid(), 5.5 - 3.0, 1e-12);         // Eq. 7
   EXPECT_TRUE(r.threat);
   EXPECT_TRUE(r.conflict);
   EXPECT_FALSE(r.head_on);  // |r_m| = 3 >= 0.5 * 5.5
@@ -98,12 +98,12 @@ TEST(EvaluateObstacle, TriggerOnSupMidOrInf) {
 TEST(EvaluateObstacle, ExactHeadOnBothAgentsTurnToTheirOwnRight) {
   AvoidanceConfig c = PointConfig();
   // Agent A flies north, B flies south, 200 m apart on the same line.
-  const AvoidanceResult a = EvaluateObstacle(
-      {IVec3(Eigen::Vector3d(0, 200, 0)), IVec3(Eigen::Vector3d(0, -36, 0)), Interval(2.5)},
-      {IVec3(Eigen::Vector3d(0, 18, 0)), 2.5}, c);
-  const AvoidanceResult b = EvaluateObstacle(
-      {IVec3(Eigen::Vector3d(0, -200, 0)), IVec3(Eigen::Vector3d(0, 36, 0)), Interval(2.5)},
-      {IVec3(Eigen::Vector3d(0, -18, 0)), 2.5}, c);
+  const AvoidanceResult a =
+      EvaluateObstacle({IVec3(Eigen::Vector3d(0, 200, 0)), IVec3(Eigen::Vector3d(0, -36, 0)), Interval(2.5)},
+                       {IVec3(Eigen::Vector3d(0, 18, 0)), 2.5}, c);
+  const AvoidanceResult b =
+      EvaluateObstacle({IVec3(Eigen::Vector3d(0, -200, 0)), IVec3(Eigen::Vector3d(0, 36, 0)), Interval(2.5)},
+                       {IVec3(Eigen::Vector3d(0, -18, 0)), 2.5}, c);
   ASSERT_TRUE(a.conflict && b.conflict);
   EXPECT_TRUE(a.head_on && b.head_on);
   EXPECT_GT(a.correction_m.x.Mid(), 0.0);  // north-bound turns east

@@ -33,7 +33,7 @@ TEST(CaptureYawRate, AheadFliesTheArcThroughTheWayPoint) {
 
 TEST(CaptureYawRate, InsideTheTurnCircleFliesStraightAndBehindTurnsHard) {
   ControlConfig c;
-  EXPECT_EQ(*CaptureYawRate({0, 10, 0}, kEast, c), 0.0);   // abeam, 10 m: unreachable now
+  EXPECT_EQ(*CaptureYawRate({0, 10, 0}, kEast, c), 0.0);  // abeam, 10 m: unreachable now
   const double w = c.capture_rate_fraction * c.max_rate_radps;
   EXPECT_NEAR(*CaptureYawRate({-60, -5, 0}, kEast, c), -w, 1e-12);  // behind, right
 }

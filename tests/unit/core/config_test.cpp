@@ -9,7 +9,7 @@ namespace {
 
 TEST(Presets, NamesAndUnknown) {
   EXPECT_EQ(PresetNames(), (std::vector<std::string>{"off", "point", "orca", "interval-paper", "interval-greedy",
-                                                    "interval-free-heading", "interval"}));
+                                                     "interval-free-heading", "interval"}));
   for (const std::string& n : PresetNames()) EXPECT_TRUE(PresetConfig(n).has_value()) << n;
   EXPECT_FALSE(PresetConfig("Interval").has_value());
   EXPECT_FALSE(PresetConfig("").has_value());

@@ -11,9 +11,9 @@ namespace {
 TEST(PdCommand, Eq17WithTableISaturation) {
   ControlConfig c;  // kp 0.3, kd 10, limits 0.2 rad/s^2
   const Eigen::Vector3d small = PdCommand({0.1, -0.2}, {0.1, -0.2}, c);
-  EXPECT_NEAR(small.y(), 0.03, 1e-12);   // kp * e
+  EXPECT_NEAR(small.y(), 0.03, 1e-12);  // kp * e
   EXPECT_NEAR(small.z(), -0.06, 1e-12);
-  EXPECT_DOUBLE_EQ(small.x(), 0.0);      // roll held
+  EXPECT_DOUBLE_EQ(small.x(), 0.0);  // roll held
   const Eigen::Vector3d damped = PdCommand({0.1, 0.0}, {0.105, 0.0}, c);
   EXPECT_NEAR(damped.y(), 0.03 - 0.05, 1e-12);  // + kd * (e - e_prev)
   const Eigen::Vector3d big = PdCommand({2.0, -2.0}, {0.0, 0.0}, c);

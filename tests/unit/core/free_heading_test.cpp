@@ -72,8 +72,8 @@ TEST(FirstConflictTime, IntervalRadiiGrowTheCone) {
 
 TEST(FirstConflictTime, InsideAndSeparatingIsFree) {
   const ConeObstacle o = Obstacle({5, 0, 0}, {0, 0, 0});
-  EXPECT_EQ(FirstConflictTime(o, kEast, kEast, 10.0), 0.0);   // closing
-  EXPECT_EQ(FirstConflictTime(o, kEast, -kEast, 10.0), kInf); // leaving
+  EXPECT_EQ(FirstConflictTime(o, kEast, kEast, 10.0), 0.0);    // closing
+  EXPECT_EQ(FirstConflictTime(o, kEast, -kEast, 10.0), kInf);  // leaving
 }
 
 TEST(FirstConflictTime, ReciprocalShareDoublesTheChange) {
@@ -209,8 +209,8 @@ TEST(ChooseFreeHeading, SymmetricHeadOnPairBothGoToTheirOwnRight) {
   const auto rb = ChooseFreeHeading({a}, g, -kEast, 18, kPi, 0.0, c);
   ASSERT_FALSE(ra.preferred_free);
   ASSERT_FALSE(rb.preferred_free);
-  EXPECT_LT(ra.yaw_rad, 0.0);                    // east-bound turns south (its right)
-  EXPECT_LT(WrapAngle(rb.yaw_rad - kPi), 0.0);   // west-bound turns north (its right)
+  EXPECT_LT(ra.yaw_rad, 0.0);                   // east-bound turns south (its right)
+  EXPECT_LT(WrapAngle(rb.yaw_rad - kPi), 0.0);  // west-bound turns north (its right)
   EXPECT_EQ(ra.path_angle_rad, 0.0);
 }
 

@@ -15,8 +15,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 TEST(WaypointError, HeadingSignIsCounterClockwisePositive) {
   const Eigen::Vector3d east(18, 0, 0);
-  EXPECT_NEAR(WaypointError({0, 100, 0}, east).heading_rad, kPi / 2, 1e-12);   // north: turn left
-  EXPECT_NEAR(WaypointError({0, -100, 0}, east).heading_rad, -kPi / 2, 1e-12); // south: turn right
+  EXPECT_NEAR(WaypointError({0, 100, 0}, east).heading_rad, kPi / 2, 1e-12);    // north: turn left
+  EXPECT_NEAR(WaypointError({0, -100, 0}, east).heading_rad, -kPi / 2, 1e-12);  // south: turn right
   EXPECT_NEAR(std::fabs(WaypointError({-100, 0, 0}, east).heading_rad), kPi, 1e-12);
   EXPECT_NEAR(WaypointError({100, 0, 0}, east).heading_rad, 0.0, 1e-12);
 }

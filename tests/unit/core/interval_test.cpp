@@ -92,8 +92,7 @@ bool HasNaN(const Interval& r) { return std::isnan(r.lo()) || std::isnan(r.hi())
     return dir < 0 ? (got <= want && got >= limit) : (got >= want && got <= limit);
   };
   if (!r.IsEmpty() && ok(r.lo(), lo, -kInf) && ok(r.hi(), hi, kInf)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << r.ToString() << " is not a tight enclosure of ["
-                                       << lo << ", " << hi << "]";
+  return ::testing::AssertionFailure() << r.ToString() << " is not a tight enclosure of [" << lo << ", " << hi << "]";
 }
 
 using Binary = std::function<Interval(const Interval&, const Interval&)>;
@@ -111,8 +110,7 @@ int CheckBinary(std::uint64_t seed, const Binary& F, const PointBinary& f,
     for (int k = 0; k < kPoints; ++k) {
       const double x = RandomPoint(g, X), y = RandomPoint(g, Y);
       if (skip && skip(x, y)) continue;
-      EXPECT_TRUE(Encloses(R, f(x, y))) << "X=" << X.ToString() << " Y=" << Y.ToString()
-                                        << " x=" << x << " y=" << y;
+      EXPECT_TRUE(Encloses(R, f(x, y))) << "X=" << X.ToString() << " Y=" << Y.ToString() << " x=" << x << " y=" << y;
       ++n;
     }
   }
@@ -121,16 +119,17 @@ int CheckBinary(std::uint64_t seed, const Binary& F, const PointBinary& f,
 
 int CheckUnary(std::uint64_t seed, const std::function<Interval(const Interval&)>& F,
                const std::function<long double(double)>& f) {
-  return CheckBinary(seed, [&](const Interval& X, const Interval&) { return F(X); },
-                     [&](double x, double) { return f(x); });
+  return CheckBinary(
+      seed, [&](const Interval& X, const Interval&) { return F(X); }, [&](double x, double) { return f(x); });
 }
 
 TEST(IntervalProperty, Arithmetic) {
   EXPECT_GE(CheckBinary(1, std::plus<Interval>(), [](double x, double y) { return x + y; }), 10000);
   EXPECT_GE(CheckBinary(2, std::minus<Interval>(), [](double x, double y) { return x - y; }), 10000);
   EXPECT_GE(CheckBinary(3, std::multiplies<Interval>(), [](double x, double y) { return x * y; }), 10000);
-  EXPECT_GE(CheckBinary(4, std::divides<Interval>(), [](double x, double y) { return x / y; },
-                        [](double, double y) { return y == 0.0; }),
+  EXPECT_GE(CheckBinary(
+                4, std::divides<Interval>(), [](double x, double y) { return x / y; },
+                [](double, double y) { return y == 0.0; }),
             10000);
 }
 
@@ -168,9 +167,9 @@ TEST(IntervalProperty, UnaryFunctions) {
   EXPECT_GE(CheckUnary(7, Abs, [](double x) { return std::fabs(x); }), 10000);
   EXPECT_GE(CheckUnary(8, Sin, [](double x) { return std::sin(static_cast<long double>(x)); }), 10000);
   EXPECT_GE(CheckUnary(9, Cos, [](double x) { return std::cos(static_cast<long double>(x)); }), 10000);
-  EXPECT_GE(CheckBinary(10, [](const Interval& X, const Interval&) { return Sqrt(X); },
-                        [](double x, double) { return std::sqrt(x); },
-                        [](double x, double) { return x < 0.0; }),
+  EXPECT_GE(CheckBinary(
+                10, [](const Interval& X, const Interval&) { return Sqrt(X); },
+                [](double x, double) { return std::sqrt(x); }, [](double x, double) { return x < 0.0; }),
             10000);
 }
 
@@ -211,8 +210,8 @@ TEST(IntervalProperty, Tightness) {
   Gen g(13);
   for (int i = 0; i < kBoxes; ++i) {
     const Interval X = RandomInterval(g), Y = RandomInterval(g);
-    const std::function<double(double, double)> ops[4] = {
-        std::plus<double>(), std::minus<double>(), std::multiplies<double>(), std::divides<double>()};
+    const std::function<double(double, double)> ops[4] = {std::plus<double>(), std::minus<double>(),
+                                                          std::multiplies<double>(), std::divides<double>()};
     const Interval R[4] = {X + Y, X - Y, X * Y, Y.Contains(0.0) ? Interval(0.0) : X / Y};
     for (int op = 0; op < (Y.Contains(0.0) ? 3 : 4); ++op) {
       const double c[4] = {ops[op](X.lo(), Y.lo()), ops[op](X.lo(), Y.hi()), ops[op](X.hi(), Y.lo()),
@@ -240,8 +239,8 @@ TEST(IntervalProperty, Tightness) {
 // and finite points of the operands still map into the result.
 TEST(IntervalProperty, UnboundedNeverNaN) {
   Gen g(14);
-  const Interval specials[] = {Interval::Entire(), Interval(0.0, kInf), Interval(-kInf, 0.0),
-                               Interval(0.0),      Interval(kInf),      Interval(-kInf),
+  const Interval specials[] = {Interval::Entire(),  Interval(0.0, kInf),   Interval(-kInf, 0.0),
+                               Interval(0.0),       Interval(kInf),        Interval(-kInf),
                                Interval(1.0, kInf), Interval(-kInf, -2.0), Interval(-0.0, 0.0)};
   auto operand = [&]() {
     return Pick(g, 2) ? specials[Pick(g, static_cast<int>(std::size(specials)))] : RandomInterval(g);
@@ -250,8 +249,8 @@ TEST(IntervalProperty, UnboundedNeverNaN) {
   for (int i = 0; i < 20000; ++i) {
     const Interval X = operand(), Y = operand();
     const SplitQuotient q = DivideSplit(X, Y);
-    const Interval results[] = {X + Y,  X - Y,  X * Y,  X / Y,     q.first,      q.second.value_or(X),
-                                Sqr(X), Sqrt(X), Abs(X), Sin(X),   Cos(X),       Atan2(X, Y),
+    const Interval results[] = {X + Y,  X - Y,      X * Y,          X / Y,  q.first, q.second.value_or(X),
+                                Sqr(X), Sqrt(X),    Abs(X),         Sin(X), Cos(X),  Atan2(X, Y),
                                 -X,     Hull(X, Y), Intersect(X, Y)};
     for (const Interval& r : results) {
       ASSERT_FALSE(HasNaN(r)) << X.ToString() << " " << Y.ToString();
@@ -414,7 +413,7 @@ TEST(IntervalHand, Trigonometry) {
   EXPECT_LE(s.lo(), 0.0);
   EXPECT_GT(s.lo(), -1e-15);
   EXPECT_EQ(Cos(Interval(kPi - 0.1, kPi + 0.1)).lo(), -1.0);
-  EXPECT_EQ(Sin(Interval(-2.0, -1.0)).lo(), -1.0);  // -pi/2 inside
+  EXPECT_EQ(Sin(Interval(-2.0, -1.0)).lo(), -1.0);                   // -pi/2 inside
   EXPECT_LT(Sin(Interval(kPi / 2 + 0.1, kPi / 2 + 0.2)).hi(), 1.0);  // monotone part
   EXPECT_EQ(Cos(Interval(0, 2 * kPi)), Interval(-1, 1));
   EXPECT_EQ(Sin(Interval(-100, 100)), Interval(-1, 1));
@@ -470,9 +469,9 @@ TEST(IntervalHand, SetOperationsAndUnary) {
 
 TEST(IntervalHand, EmptyPropagates) {
   const Interval e = Interval::Empty(), a(1, 2);
-  for (const Interval& r : {e + a, a + e, e - a, a * e, e * Interval(0.0), e / a, a / e, Sqr(e),
-                            Sqrt(e), Abs(e), Sin(e), Cos(e), Atan2(e, a), Atan2(a, e), -e,
-                            Intersect(e, a), DivideSplit(e, a).first, DivideSplit(a, e).first}) {
+  for (const Interval& r :
+       {e + a, a + e, e - a, a * e, e * Interval(0.0), e / a, a / e, Sqr(e), Sqrt(e), Abs(e), Sin(e), Cos(e),
+        Atan2(e, a), Atan2(a, e), -e, Intersect(e, a), DivideSplit(e, a).first, DivideSplit(a, e).first}) {
     EXPECT_TRUE(r.IsEmpty()) << r.ToString();
   }
   EXPECT_FALSE(DivideSplit(e, a).second.has_value());

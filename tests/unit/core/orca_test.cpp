@@ -71,9 +71,9 @@ TEST(SolveOrca, PreferredVelocityInsideEveryHalfSpaceIsKept) {
 TEST(SolveOrca, ViolatedPlaneProjectsAndTheSpeedSphereHolds) {
   OrcaPlane a, b;
   a.point = Eigen::Vector3d(0, 3, 0);
-  a.normal = Eigen::Vector3d(0, 1, 0);      // v.y >= 3
+  a.normal = Eigen::Vector3d(0, 1, 0);  // v.y >= 3
   b.point = Eigen::Vector3d(0, 0, 2);
-  b.normal = Eigen::Vector3d(0, 0, 1);      // v.z >= 2
+  b.normal = Eigen::Vector3d(0, 0, 1);  // v.z >= 2
   const OrcaSolution s = SolveOrca({a, b}, {30, 0, 0}, 18.0);
   ASSERT_TRUE(s.feasible);
   EXPECT_NEAR(s.velocity_mps.y(), 3.0, 1e-9);
@@ -85,7 +85,7 @@ TEST(SolveOrca, ViolatedPlaneProjectsAndTheSpeedSphereHolds) {
 TEST(SolveOrca, InfeasibleFallsBackToTheLeastPenetration) {
   OrcaPlane a, b;
   a.point = Eigen::Vector3d(5, 0, 0);
-  a.normal = Eigen::Vector3d(1, 0, 0);   // v.x >= 5
+  a.normal = Eigen::Vector3d(1, 0, 0);  // v.x >= 5
   b.point = Eigen::Vector3d(-3, 0, 0);
   b.normal = Eigen::Vector3d(-1, 0, 0);  // v.x <= -3
   const OrcaSolution s = SolveOrca({a, b}, {10, 0, 0}, 18.0);

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "core/avoidance.hpp"
 #include "core/config.hpp"
@@ -61,8 +61,8 @@ TEST(PaperEq4, IntervalResultContainsEveryPointResult) {
       const Eigen::Vector3d sp = Draw(s, gen), cp = Draw(c, gen);
       if (cp.squaredNorm() < 1e-12) continue;
       const Eigen::Vector3d p = PointMiss(sp, cp);
-      ASSERT_TRUE(rm.Contains(p)) << "trial " << trial << ": (" << p.transpose() << ") not in ["
-                                  << rm.x.ToString() << ", " << rm.y.ToString() << ", " << rm.z.ToString() << "]";
+      ASSERT_TRUE(rm.Contains(p)) << "trial " << trial << ": (" << p.transpose() << ") not in [" << rm.x.ToString()
+                                  << ", " << rm.y.ToString() << ", " << rm.z.ToString() << "]";
     }
   }
 }
@@ -114,7 +114,7 @@ TEST(PaperEq10, UnitVectorContainsEveryPointResultAndStaysInTheUnitBox) {
   const IVec3 r = IVec3::Around({3, 0, 0}, 1.5);
   const IVec3 u = UnitVector(r);
   EXPECT_NEAR(u.x.lo(), 1.5 / std::sqrt(3 * 1.5 * 1.5), 1e-12);  // the corner (1.5, 1.5, 1.5)
-  EXPECT_EQ(u.x.hi(), 1.0);                                       // (4.5, 0, 0)
+  EXPECT_EQ(u.x.hi(), 1.0);                                      // (4.5, 0, 0)
   EXPECT_LT(u.x.Width(), (r / Norm(r)).x.Width());
 }
 
@@ -122,9 +122,9 @@ TEST(PaperEq10, CorrectionPointsAwayFromTheClosestApproach) {
   // Obstacle ahead and 3 m to the right (east) of a north-bound agent,
   // closing head-on: the agent's correction is to the left (west), and its
   // avoidance set gives a left turn (positive heading change).
-  const AvoidanceResult r = EvaluateObstacle(
-      {IVec3::Around({3, 100, 0}, 0.5), IVec3::Around({0, -36, 0}, 0.5), Interval(2.4, 2.6)},
-      {IVec3::Around({0, 18, 0}, 0.5), 2.5}, PaperAvoidance());
+  const AvoidanceResult r =
+      EvaluateObstacle({IVec3::Around({3, 100, 0}, 0.5), IVec3::Around({0, -36, 0}, 0.5), Interval(2.4, 2.6)},
+                       {IVec3::Around({0, 18, 0}, 0.5), 2.5}, PaperAvoidance());
   ASSERT_TRUE(r.conflict);
   EXPECT_LT(r.correction_m.x.Mid(), 0.0);
   ASSERT_TRUE(UsableSet(r.avoidance_m, M_PI / 2, 0.0));
@@ -134,9 +134,9 @@ TEST(PaperEq10, CorrectionPointsAwayFromTheClosestApproach) {
 TEST(PaperTau, NegativeTauMeansAvoidanceCompleteNoCorrection) {
   // The obstacle has passed (S.c > 0): tau < 0, no threat and no set.
   AvoidanceConfig cfg = PaperAvoidance();
-  const AvoidanceResult r = EvaluateObstacle(
-      {IVec3::Around({2, -60, 0}, 1.5), IVec3::Around({0, -36, 0}, 1.0), Interval(2.4, 2.6)},
-      {IVec3::Around({0, 18, 0}, 1.5), 2.5}, cfg);
+  const AvoidanceResult r =
+      EvaluateObstacle({IVec3::Around({2, -60, 0}, 1.5), IVec3::Around({0, -36, 0}, 1.0), Interval(2.4, 2.6)},
+                       {IVec3::Around({0, 18, 0}, 1.5), 2.5}, cfg);
   EXPECT_LT(r.tau_s.hi(), 0.0);
   EXPECT_FALSE(r.threat);
   EXPECT_FALSE(r.conflict);
@@ -176,9 +176,9 @@ TEST(PaperUnboundedU, UnboundedOrBackwardBoxGivesNoSet) {
 TEST(PaperUnboundedU, ZeroInTheVelocityBoxGivesAnUnusableSet) {
   // Table II's two-sample box can contain zero: tau is unbounded and, with
   // no horizon, [U] = [v_a][tau] + [r_vsa] is unbounded: no set.
-  const AvoidanceResult r = EvaluateObstacle(
-      {IVec3::Around({2, 100, 0}, 1.5), IVec3::Around({0, -5, 0}, 12.0), Interval(2.4, 2.6)},
-      {IVec3::Around({0, 18, 0}, 1.5), 2.5}, PaperAvoidance());
+  const AvoidanceResult r =
+      EvaluateObstacle({IVec3::Around({2, 100, 0}, 1.5), IVec3::Around({0, -5, 0}, 12.0), Interval(2.4, 2.6)},
+                       {IVec3::Around({0, 18, 0}, 1.5), 2.5}, PaperAvoidance());
   EXPECT_FALSE(r.tau_s.IsBounded());
   ASSERT_TRUE(r.conflict);
   EXPECT_FALSE(r.avoidance_m.IsBounded());

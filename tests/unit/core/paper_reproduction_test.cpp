@@ -70,8 +70,14 @@ void ExpectRows(const Reading& reading, const std::vector<Row>& rows) {
 // difference, range sigma 0.5 m), sup tau, ALGORITHM.md's 1 m / 1 m/s
 // perturbation, no process noise.
 TEST(PaperReproduction, PresetReading) {
-  const Reading r{"table-II / sup / 1m-1mps / off", 0.5, VelocityEstimatorMode::kPaperDifference,
-                  ThreatTrigger::kSup, 1.0, 1.0, 0.0, 0.0};
+  const Reading r{"table-II / sup / 1m-1mps / off",
+                  0.5,
+                  VelocityEstimatorMode::kPaperDifference,
+                  ThreatTrigger::kSup,
+                  1.0,
+                  1.0,
+                  0.0,
+                  0.0};
   ExpectRows(r, {{"s1_intersection.yaml", 44, 200, 200},
                  {"s2_head_on.yaml", 22, 200, 200},
                  {"s3_concentric.yaml", 57, 300, 300}});
@@ -79,21 +85,33 @@ TEST(PaperReproduction, PresetReading) {
 
 // OpenMAS's range sigma 0.1 m, otherwise as the preset.
 TEST(PaperReproduction, OpenMasRangeSigmaReading) {
-  const Reading r{"openmas-0.1 / sup / 1m-1mps / off", 0.1, VelocityEstimatorMode::kPaperDifference,
-                  ThreatTrigger::kSup, 1.0, 1.0, 0.0, 0.0};
-  ExpectRows(r, {{"s1_intersection.yaml", 10, 200, 200},
-                 {"s2_head_on.yaml", 1, 200, 200},
-                 {"s3_concentric.yaml", 2, 300, 300}});
+  const Reading r{"openmas-0.1 / sup / 1m-1mps / off",
+                  0.1,
+                  VelocityEstimatorMode::kPaperDifference,
+                  ThreatTrigger::kSup,
+                  1.0,
+                  1.0,
+                  0.0,
+                  0.0};
+  ExpectRows(
+      r,
+      {{"s1_intersection.yaml", 10, 200, 200}, {"s2_head_on.yaml", 1, 200, 200}, {"s3_concentric.yaml", 2, 300, 300}});
 }
 
 // The study's closest reading to Table V (docs/PAPER.md): every collision
 // count inside the paper's Wilson interval, no way-point count.
 TEST(PaperReproduction, ClosestReading) {
-  const Reading r{"midpoint / sup / 5m-2mps / w-0.1m-0.005rad", 0.5, VelocityEstimatorMode::kMidpointDifference,
-                  ThreatTrigger::kSup, 5.0, 2.0, 0.1, 0.005};
-  ExpectRows(r, {{"s1_intersection.yaml", 8, 200, 200},
-                 {"s2_head_on.yaml", 4, 200, 200},
-                 {"s3_concentric.yaml", 10, 300, 300}});
+  const Reading r{"midpoint / sup / 5m-2mps / w-0.1m-0.005rad",
+                  0.5,
+                  VelocityEstimatorMode::kMidpointDifference,
+                  ThreatTrigger::kSup,
+                  5.0,
+                  2.0,
+                  0.1,
+                  0.005};
+  ExpectRows(
+      r,
+      {{"s1_intersection.yaml", 8, 200, 200}, {"s2_head_on.yaml", 4, 200, 200}, {"s3_concentric.yaml", 10, 300, 300}});
 }
 
 }  // namespace

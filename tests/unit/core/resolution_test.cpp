@@ -66,9 +66,7 @@ TEST(Resolve, VectorSpaceIntersectsBoxes) {
   EXPECT_NEAR(r->heading_change_rad, 0.5 * (lo + hi), 1e-9);
 }
 
-TEST(Resolve, NoSetsNoResolution) {
-  EXPECT_FALSE(Resolve({}, 0.0, 0.0, AvoidanceConfig{}).has_value());
-}
+TEST(Resolve, NoSetsNoResolution) { EXPECT_FALSE(Resolve({}, 0.0, 0.0, AvoidanceConfig{}).has_value()); }
 
 }  // namespace
 }  // namespace uavsim::core

@@ -64,9 +64,8 @@ TEST(RngReference, MatchesReferenceForManySeeds) {
 
 TEST(RngPinned, Rng42FirstValues) {
   Rng rng(42);
-  const std::uint64_t expected[] = {0xd0764d4f4476689fULL, 0x519e4174576f3791ULL,
-                                    0xfbe07cfb0c24ed8cULL, 0xb37d9f600cd835b8ULL,
-                                    0xcb231c3874846a73ULL, 0x968d9f004e50de7dULL};
+  const std::uint64_t expected[] = {0xd0764d4f4476689fULL, 0x519e4174576f3791ULL, 0xfbe07cfb0c24ed8cULL,
+                                    0xb37d9f600cd835b8ULL, 0xcb231c3874846a73ULL, 0x968d9f004e50de7dULL};
   for (std::uint64_t e : expected) EXPECT_EQ(rng.NextU64(), e);
 }
 
@@ -161,10 +160,10 @@ TEST(Rng, NormalStatistics) {
     m2 /= n, m3 /= n, m4 /= n;
     const double s2 = sigma * sigma;
     EXPECT_NEAR(mean, 0.0, 5 * sigma / std::sqrt(n)) << sigma;
-    EXPECT_NEAR(m2, s2, 5 * s2 * std::sqrt(2.0 / (n - 1))) << sigma;  // SE of the variance
+    EXPECT_NEAR(m2, s2, 5 * s2 * std::sqrt(2.0 / (n - 1))) << sigma;            // SE of the variance
     EXPECT_NEAR(m3 / std::pow(m2, 1.5), 0.0, 5 * std::sqrt(6.0 / n)) << sigma;  // skewness
-    EXPECT_NEAR(m4 / (m2 * m2), 3.0, 5 * std::sqrt(24.0 / n)) << sigma;  // kurtosis
-    const double p = 0.682689492137086;  // P(|Z| <= 1)
+    EXPECT_NEAR(m4 / (m2 * m2), 3.0, 5 * std::sqrt(24.0 / n)) << sigma;         // kurtosis
+    const double p = 0.682689492137086;                                         // P(|Z| <= 1)
     EXPECT_NEAR(static_cast<double>(within1) / n, p, 5 * std::sqrt(p * (1 - p) / n)) << sigma;
   }
 }

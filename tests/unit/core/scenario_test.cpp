@@ -12,8 +12,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-AgentSpec Agent(const std::string& name, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                const Eigen::Vector3d& w) {
+AgentSpec Agent(const std::string& name, const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
   AgentSpec a;
   a.name = name;
   a.position_enu_m = p;
@@ -162,8 +161,8 @@ TEST(Perturbed, OffsetsHaveTheConfiguredSigma) {
   double sum = 0.0, sum2 = 0.0;
   const int n = 4000;
   for (int seed = 0; seed < n; ++seed) {
-    const Eigen::Vector3d d = Perturbed(s, static_cast<std::uint64_t>(seed)).agents[0].position_enu_m -
-                              s.agents[0].position_enu_m;
+    const Eigen::Vector3d d =
+        Perturbed(s, static_cast<std::uint64_t>(seed)).agents[0].position_enu_m - s.agents[0].position_enu_m;
     for (int k = 0; k < 3; ++k) {
       sum += d[k];
       sum2 += d[k] * d[k];

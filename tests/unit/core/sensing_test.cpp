@@ -104,7 +104,8 @@ TEST(MeasureOwn, BoxesAreTruthPlusNoisePlusMinusThreeSigma) {
   EXPECT_NEAR(m.position_enu_m.x.Width(), 6 * 0.5, 1e-9);
   EXPECT_NEAR(m.velocity_enu_mps.y.Width(), 6 * 0.5, 1e-9);
   int inside = 0;
-  for (int i = 0; i < 10000; ++i) inside += MeasureOwn(own, sensor, rng).velocity_enu_mps.Contains(own.velocity_enu_mps);
+  for (int i = 0; i < 10000; ++i)
+    inside += MeasureOwn(own, sensor, rng).velocity_enu_mps.Contains(own.velocity_enu_mps);
   EXPECT_GT(inside, 9850);
 }
 

@@ -82,8 +82,7 @@ TEST(Simulator, ZeroNoiseExactHeadOnSeparates) {
   // Exact symmetry: the two agents stay mirror images through the origin.
   for (const StepRecord& rec : r.steps) {
     if (!rec.states[0].IsActive() || !rec.states[1].IsActive()) break;
-    EXPECT_NEAR((rec.states[0].position_enu_m + rec.states[1].position_enu_m).norm(), 0.0, 1e-6)
-        << "step " << rec.step;
+    EXPECT_NEAR((rec.states[0].position_enu_m + rec.states[1].position_enu_m).norm(), 0.0, 1e-6) << "step " << rec.step;
   }
 }
 

@@ -84,10 +84,10 @@ TEST(WorldReport, MalformedOutcomeLinesAreRefused) {
   ASSERT_TRUE(ParseOutcomeReport(good));
   EXPECT_FALSE(ParseOutcomeReport("progress 1 2"));
   EXPECT_FALSE(ParseOutcomeReport("outcome"));
-  EXPECT_FALSE(ParseOutcomeReport(good.substr(0, good.find(" rejected="))));             // a key missing
-  EXPECT_FALSE(ParseOutcomeReport(good + " seed=3"));                                      // a key twice
-  EXPECT_FALSE(ParseOutcomeReport(FormatReport(Sample("q")).replace(8, 4, "run=zz")));    // run not hex
-  EXPECT_FALSE(ParseOutcomeReport("outcome run=0 scenario=\"open"));                       // open quote
+  EXPECT_FALSE(ParseOutcomeReport(good.substr(0, good.find(" rejected="))));            // a key missing
+  EXPECT_FALSE(ParseOutcomeReport(good + " seed=3"));                                   // a key twice
+  EXPECT_FALSE(ParseOutcomeReport(FormatReport(Sample("q")).replace(8, 4, "run=zz")));  // run not hex
+  EXPECT_FALSE(ParseOutcomeReport("outcome run=0 scenario=\"open"));                    // open quote
   std::string bad_steps = good;
   bad_steps.replace(bad_steps.find("steps=140"), 9, "steps=-1");
   EXPECT_FALSE(ParseOutcomeReport(bad_steps));

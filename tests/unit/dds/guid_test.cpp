@@ -13,7 +13,8 @@ using eprosima::fastrtps::rtps::InstanceHandle_t;
 
 GuidPrefix_t SomePrefix() {
   GuidPrefix_t p;
-  for (std::size_t i = 0; i < GuidPrefix_t::size; ++i) p.value[i] = static_cast<eprosima::fastrtps::rtps::octet>(0xf0 + i);
+  for (std::size_t i = 0; i < GuidPrefix_t::size; ++i)
+    p.value[i] = static_cast<eprosima::fastrtps::rtps::octet>(0xf0 + i);
   p.value[0] = 0x01;
   p.value[1] = 0x00;
   return p;

@@ -39,10 +39,11 @@ int Main(std::vector<std::string> args, const std::function<int()>& body) {
 
 TEST(Node, MainReturnsTheBodysCode) {
   bool ran = false;
-  EXPECT_EQ(Main({"--n", "3"}, [&] {
-              ran = true;
-              return kExitWorldLost;
-            }),
+  EXPECT_EQ(Main({"--n", "3"},
+                 [&] {
+                   ran = true;
+                   return kExitWorldLost;
+                 }),
             kExitWorldLost);
   EXPECT_TRUE(ran);
 }

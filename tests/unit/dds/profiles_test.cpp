@@ -12,9 +12,7 @@
 namespace uavsim::dds {
 namespace {
 
-TEST(Profiles, MissingFileIsAnError) {
-  EXPECT_THROW(LoadProfiles("/nonexistent/uavsim_profiles.xml"), ProfileError);
-}
+TEST(Profiles, MissingFileIsAnError) { EXPECT_THROW(LoadProfiles("/nonexistent/uavsim_profiles.xml"), ProfileError); }
 
 TEST(Profiles, FileWithoutTheNamedProfilesIsAnError) {
   const std::string path = std::string(UAVSIM_TEST_OUT_DIR) + "/empty_profiles.xml";

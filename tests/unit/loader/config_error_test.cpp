@@ -20,7 +20,9 @@ TEST(ConfigEscape, PrintableUtf8StaysControlBytesAreEscaped) {
   // Not UTF-8: a lone continuation byte, a bad lead byte, a truncated
   // sequence, an overlong form, a surrogate; each offending byte on its own.
   EXPECT_EQ(Escaped("\x80"), "\\x80");
-  EXPECT_EQ(Escaped("\xff" "a"), "\\xffa");
+  EXPECT_EQ(Escaped("\xff"
+                    "a"),
+            "\\xffa");
   EXPECT_EQ(Escaped("\xE2\x86"), "\\xe2\\x86");
   EXPECT_EQ(Escaped("\xC0\xAF"), "\\xc0\\xaf");
   EXPECT_EQ(Escaped("\xED\xA0\x80"), "\\xed\\xa0\\x80");
@@ -71,7 +73,10 @@ TEST(Utf8Decode, LengthsAndRejections) {
   const Utf8Sequence truncated = DecodeUtf8("\xE2\x86", 0);
   EXPECT_EQ(truncated.length, 0u);
   EXPECT_TRUE(truncated.truncated);
-  const Utf8Sequence bad_cont = DecodeUtf8("\xE2" "a\x86", 0);
+  const Utf8Sequence bad_cont = DecodeUtf8(
+      "\xE2"
+      "a\x86",
+      0);
   EXPECT_EQ(bad_cont.length, 0u);
   EXPECT_EQ(bad_cont.bad_byte, 1u);
 }

@@ -5,17 +5,17 @@
 #include <algorithm>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <type_traits>
-#include <utility>
 #include <limits>
 #include <map>
 #include <ostream>
+#include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/config.hpp"
@@ -27,9 +27,7 @@ using core::AgentSpec;
 using core::AlgorithmConfig;
 using core::Scenario;
 
-std::string SourcePath(const std::string& relative) {
-  return std::string(UAVSIM_SOURCE_DIR) + "/" + relative;
-}
+std::string SourcePath(const std::string& relative) { return std::string(UAVSIM_SOURCE_DIR) + "/" + relative; }
 
 // How many members a flat aggregate has: the largest N for which T{x1..xN}
 // compiles, with xi convertible to anything. Guards the comparisons below:
@@ -133,8 +131,8 @@ void ExpectScenarioEq(const Scenario& a, const Scenario& b) {
   }
 }
 
-void ExpectPaperAgent(const AgentSpec& a, const std::string& name, const Eigen::Vector3d& p,
-                      const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+void ExpectPaperAgent(const AgentSpec& a, const std::string& name, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                      const Eigen::Vector3d& w) {
   SCOPED_TRACE(name);
   EXPECT_EQ(a.name, name);
   EXPECT_EQ(a.radius_m, 2.5);
@@ -167,7 +165,7 @@ void ExpectPaperCommon(const Scenario& s, const std::string& name, std::size_t a
 TEST(ScenarioLoader, LoadsS1Intersection) {
   const Scenario s = LoadScenarioFile(SourcePath("config/scenarios/s1_intersection.yaml"));
   ExpectPaperCommon(s, "s1_intersection", 2);
-  const double d = 176.7766952966369;  // 250 cos(pi/4)
+  const double d = 176.7766952966369;   // 250 cos(pi/4)
   const double u = 12.727922061357855;  // 18 cos(pi/4)
   ExpectPaperAgent(s.agents[0], "A1", {0, -250, 0}, {0, 18, 0}, {0, 250, 0});
   ExpectPaperAgent(s.agents[1], "A2", {-d, -d, 0}, {u, u, 0}, {d, d, 0});
@@ -184,8 +182,8 @@ TEST(ScenarioLoader, LoadsS2HeadOn) {
 TEST(ScenarioLoader, LoadsS3Concentric) {
   const Scenario s = LoadScenarioFile(SourcePath("config/scenarios/s3_concentric.yaml"));
   ExpectPaperCommon(s, "s3_concentric", 3);
-  const double x = 216.50635094610965;  // 250 sin(60 deg)
-  const double wx = 324.7595264191645;  // 375 sin(60 deg)
+  const double x = 216.50635094610965;   // 250 sin(60 deg)
+  const double wx = 324.7595264191645;   // 375 sin(60 deg)
   const double vx = 15.588457268119894;  // 18 sin(60 deg)
   ExpectPaperAgent(s.agents[0], "A1", {0, -250, 0}, {0, 18, 0}, {0, 375, 0});
   ExpectPaperAgent(s.agents[1], "A2", {-x, 125, 0}, {vx, -9, 0}, {wx, -187.5, 0});
@@ -320,16 +318,44 @@ TEST(ScenarioLoader, WriterWritesEveryOptionMember) {
 
 TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
   const std::string yaml = ScenarioToYaml(Awkward());
-  for (const char* key :
-       {"name:", "description:", "dt_s:", "duration_s:", "waypoint_tolerance_m:", "seed:",
-        "range_m:", "camera_sigma_rad:", "range_sigma_m:", "airspeed_sigma_mps:",
-        "position_sigma_m:", "confidence_k:", "window_samples:", "rel_accel_bound_mps2:",
-        "trigger:", "safety_factor:", "intersection_space:", "empty_policy:", "correction:",
-        "head_on_fraction:", "tau_horizon_s:", "miss_form:", "negative_tau:", "unusable_set:",
-        "attitude_sigma_rad:", "kp:", "kd:", "max_roll_accel_radps2:",
-        "max_pitch_accel_radps2:", "max_yaw_accel_radps2:", "max_rate_radps:", "max_pitch_rad:",
-        "velocity_sigma_mps:", "radius_m:", "speed_mps:", "position_enu_m:", "velocity_enu_mps:",
-        "waypoints_enu_m:"}) {
+  for (const char* key : {"name:",
+                          "description:",
+                          "dt_s:",
+                          "duration_s:",
+                          "waypoint_tolerance_m:",
+                          "seed:",
+                          "range_m:",
+                          "camera_sigma_rad:",
+                          "range_sigma_m:",
+                          "airspeed_sigma_mps:",
+                          "position_sigma_m:",
+                          "confidence_k:",
+                          "window_samples:",
+                          "rel_accel_bound_mps2:",
+                          "trigger:",
+                          "safety_factor:",
+                          "intersection_space:",
+                          "empty_policy:",
+                          "correction:",
+                          "head_on_fraction:",
+                          "tau_horizon_s:",
+                          "miss_form:",
+                          "negative_tau:",
+                          "unusable_set:",
+                          "attitude_sigma_rad:",
+                          "kp:",
+                          "kd:",
+                          "max_roll_accel_radps2:",
+                          "max_pitch_accel_radps2:",
+                          "max_yaw_accel_radps2:",
+                          "max_rate_radps:",
+                          "max_pitch_rad:",
+                          "velocity_sigma_mps:",
+                          "radius_m:",
+                          "speed_mps:",
+                          "position_enu_m:",
+                          "velocity_enu_mps:",
+                          "waypoints_enu_m:"}) {
     EXPECT_NE(yaml.find(key), std::string::npos) << key;
   }
   EXPECT_EQ(yaml.find("preset:"), std::string::npos);
@@ -378,8 +404,7 @@ std::string Header(const std::string& lines) { return "name: t\n" + lines + kAge
 // One agent on line 3; `extra` lines follow from line 4, then position,
 // velocity and way-points, whose values start at columns 21, 23 and 22.
 std::string OneAgent(const std::string& extra, const std::string& position = "[0, -250, 0]",
-                     const std::string& velocity = "[0, 18, 0]",
-                     const std::string& waypoints = "[[0, 375, 0]]") {
+                     const std::string& velocity = "[0, 18, 0]", const std::string& waypoints = "[[0, 375, 0]]") {
   return "name: t\nagents:\n  - name: A1\n" + extra + "    position_enu_m: " + position +
          "\n    velocity_enu_mps: " + velocity + "\n    waypoints_enu_m: " + waypoints + "\n";
 }
@@ -403,16 +428,16 @@ std::vector<BadCase> BadCases() {
        "name: t\nagents:\n  - position_enu_m: [0, -250, 0]\n    velocity_enu_mps: [0, 18, 0]\n"
        "    waypoints_enu_m: [[0, 375, 0]]\n",
        "t.yaml:3:5: agents[0].name: missing required key"},
-      {"MissingWaypoints", "name: t\nagents:\n  - {name: A1, position_enu_m: [0, 0, 0],\n"
-                           "     velocity_enu_mps: [1, 0, 0]}\n",
+      {"MissingWaypoints",
+       "name: t\nagents:\n  - {name: A1, position_enu_m: [0, 0, 0],\n"
+       "     velocity_enu_mps: [1, 0, 0]}\n",
        "t.yaml:3:5: agents[0].waypoints_enu_m: missing required key"},
       {"EmptyWaypoints", OneAgent("", "[0, -250, 0]", "[0, 18, 0]", "[]"),
        "t.yaml:6:5: agents[0].waypoints_enu_m: must be a non-empty sequence"},
       {"StringForNumber", Header("dt_s: fast\n"), "t.yaml:2:1: dt_s: must be a number (got fast)"},
       {"QuotedNumber", Header("dt_s: \"0.25\"\n"), "t.yaml:2:1: dt_s: must be a number (got \"0.25\")"},
       {"MappingForNumber", Header("duration_s: {a: 1}\n"), "t.yaml:2:1: duration_s: "},
-      {"ScalarForSequence", OneAgent("", "5"),
-       "t.yaml:4:5: agents[0].position_enu_m: must be a sequence of 3 numbers"},
+      {"ScalarForSequence", OneAgent("", "5"), "t.yaml:4:5: agents[0].position_enu_m: must be a sequence of 3 numbers"},
       {"VectorOfLength2", OneAgent("", "[0, -250]"),
        "t.yaml:4:5: agents[0].position_enu_m: must be a sequence of 3 numbers [x, y, z] (got [0, -250])"},
       {"WaypointOfLength4", OneAgent("", "[0, -250, 0]", "[0, 18, 0]", "[[0, 375, 0], [1, 2, 3, 4]]"),
@@ -423,8 +448,7 @@ std::vector<BadCase> BadCases() {
       {"NegativeInfSigma", Header("perturbation: {velocity_sigma_mps: -.inf}\n"),
        "t.yaml:2:16: perturbation.velocity_sigma_mps: must be finite"},
       {"NumberOutOfDoubleRange", Header("dt_s: 1e999\n"), "t.yaml:2:1: dt_s: "},
-      {"NegativeRadius", OneAgent("    radius_m: -2.5\n"),
-       "t.yaml:4:5: agents[0].radius_m: must be > 0 (got -2.5)"},
+      {"NegativeRadius", OneAgent("    radius_m: -2.5\n"), "t.yaml:4:5: agents[0].radius_m: must be > 0 (got -2.5)"},
       {"ZeroSpeed", OneAgent("    speed_mps: 0\n"), "t.yaml:4:5: agents[0].speed_mps: must be > 0 (got 0)"},
       {"ZeroDt", Header("dt_s: 0\n"), "t.yaml:2:1: dt_s: must be > 0"},
       {"NegativeTolerance", Header("waypoint_tolerance_m: -1\n"), "t.yaml:2:1: waypoint_tolerance_m: "},
@@ -450,12 +474,12 @@ std::vector<BadCase> BadCases() {
       {"NullName", "name:\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must be a string (got null)"},
       {"EmptyName", "name: ''\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must not be empty"},
       // Rules of core::ValidateScenario, mapped back to the key's line and column.
-      {"DuplicateAgentName", std::string(kAgentsBlock) + "  - name: A1\n    position_enu_m: [9, 9, 0]\n"
-                             "    velocity_enu_mps: [0, 1, 0]\n    waypoints_enu_m: [[9, 99, 0]]\n"
-                             "name: t\n",
+      {"DuplicateAgentName",
+       std::string(kAgentsBlock) + "  - name: A1\n    position_enu_m: [9, 9, 0]\n"
+                                   "    velocity_enu_mps: [0, 1, 0]\n    waypoints_enu_m: [[9, 99, 0]]\n"
+                                   "name: t\n",
        "t.yaml:6:5: agents[1].name: "},
-      {"ZeroDirection", OneAgent("", "[0, -250, 0]", "[0, 0, 0]"),
-       "t.yaml:5:5: agents[0].velocity_enu_mps: "},
+      {"ZeroDirection", OneAgent("", "[0, -250, 0]", "[0, 0, 0]"), "t.yaml:5:5: agents[0].velocity_enu_mps: "},
       {"WaypointAtStart", OneAgent("", "[0, -250, 0]", "[0, 18, 0]", "[[0, -249, 0]]"),
        "t.yaml:6:23: agents[0].waypoints_enu_m[0]: "},
   };
@@ -491,8 +515,7 @@ TEST(ScenarioLoader, EveryValidationIssueIsOneLineOfItsOwn) {
     const std::size_t newline = what.find('\n');
     ASSERT_NE(newline, std::string::npos) << what;
     EXPECT_EQ(what.rfind("t.yaml:5:5: agents[0].velocity_enu_mps: ", 0), 0u) << what;
-    EXPECT_EQ(what.find("t.yaml:6:23: agents[0].waypoints_enu_m[0]: ", newline + 1), newline + 1)
-        << what;
+    EXPECT_EQ(what.find("t.yaml:6:23: agents[0].waypoints_enu_m[0]: ", newline + 1), newline + 1) << what;
     EXPECT_EQ(what.find('\n', newline + 1), std::string::npos) << what;
   }
 }

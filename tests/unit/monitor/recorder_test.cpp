@@ -30,7 +30,8 @@ spdlog::logger& Log() {
 }
 
 std::string TempPath(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("uavsim_monitor_" + name + "_" + std::to_string(::getpid()) + ".db");
+  const auto p =
+      std::filesystem::temp_directory_path() / ("uavsim_monitor_" + name + "_" + std::to_string(::getpid()) + ".db");
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(p.string() + suffix);
   return p.string();
 }
@@ -60,7 +61,8 @@ void FeedStep(Recorder& rec, const FedRun& run, std::uint64_t k, int skip_agent 
   const auto& prev = run.result.steps[k - 1].states;
   for (std::uint32_t id = 0; id < prev.size(); ++id) {
     if (!prev[id].IsActive() || static_cast<int>(id) == skip_agent) continue;
-    const core::Decision d = run.result.steps[k].decisions.empty() ? core::Decision{} : run.result.steps[k].decisions[id];
+    const core::Decision d =
+        run.result.steps[k].decisions.empty() ? core::Decision{} : run.result.steps[k].decisions[id];
     EXPECT_TRUE(rec.AddState(run.info.run_id, k, run.result.steps[k].states[id], 1e-4, d)) << "step " << k;
   }
 }

@@ -12,9 +12,7 @@ TEST(JsonQuoted, PlainTextIsOnlyQuoted) {
   EXPECT_EQ(JsonQuoted("ring_8 A1"), "\"ring_8 A1\"");
 }
 
-TEST(JsonQuoted, QuoteAndBackslashAreEscaped) {
-  EXPECT_EQ(JsonQuoted("a\"b\\c"), "\"a\\\"b\\\\c\"");
-}
+TEST(JsonQuoted, QuoteAndBackslashAreEscaped) { EXPECT_EQ(JsonQuoted("a\"b\\c"), "\"a\\\"b\\\\c\""); }
 
 TEST(JsonQuoted, ControlBytesBecomeUnicodeEscapes) {
   EXPECT_EQ(JsonQuoted(std::string("\n\t\x01\x1f", 4)), "\"\\u000a\\u0009\\u0001\\u001f\"");

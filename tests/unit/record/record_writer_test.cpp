@@ -36,7 +36,8 @@ std::size_t Lines(const std::string& text) {
 }
 
 TEST(RecordWriter, InProcessRunRoundTripsExactly) {
-  const core::Scenario s = loader::LoadScenarioFile(std::string(UAVSIM_SOURCE_DIR) + "/config/scenarios/s2_head_on.yaml");
+  const core::Scenario s =
+      loader::LoadScenarioFile(std::string(UAVSIM_SOURCE_DIR) + "/config/scenarios/s2_head_on.yaml");
   const std::string path = TempRecordPath("roundtrip");
   core::RunResult result;
   std::int64_t id = 0;
@@ -137,9 +138,9 @@ TEST(RecordWriter, StoresComputeTimesAndDecisionsOnlyForAgentsThatStepped) {
   const RecordReader r(path);
   const std::vector<core::StepRecord> steps = r.Steps(1);
   ASSERT_EQ(steps.size(), 43u);
-  EXPECT_EQ(steps[0].compute_us[0], 0.0);      // step 0 was not computed
-  EXPECT_EQ(steps[40].compute_us[1], 51.0);    // A2 stepped 39 -> 40 (and arrived)
-  EXPECT_EQ(steps[41].compute_us[1], 0.0);     // arrived: did not step
+  EXPECT_EQ(steps[0].compute_us[0], 0.0);    // step 0 was not computed
+  EXPECT_EQ(steps[40].compute_us[1], 51.0);  // A2 stepped 39 -> 40 (and arrived)
+  EXPECT_EQ(steps[41].compute_us[1], 0.0);   // arrived: did not step
   EXPECT_EQ(steps[41].states[1].status, core::AgentStatus::kArrived);
   EXPECT_EQ(Lines(Csv(r, "commands")) - 1, 42u + 40u);
   EXPECT_EQ(Lines(Csv(r, "separations")) - 1, 40u);  // only while both are active

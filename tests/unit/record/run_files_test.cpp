@@ -96,7 +96,8 @@ TEST(RunFiles, WritesTheFourFilesOfARunNamedByTheWorldsRunId) {
   const std::int64_t id = Write(path, false);
   const RecordReader r(path);
   EXPECT_EQ(RunFilesName(r.Run(id)), "run-00000000000000ab");
-  const std::string dir = (std::filesystem::temp_directory_path() / ("uavsim_run_files_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("uavsim_run_files_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   WriteRunFiles(r, id, dir);
   for (const char* f : {"scenario.yaml", "separations.csv", "events.csv", "summary.json"}) {
