@@ -15,6 +15,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # fuzz tests (libFuzzer, ASan, UBSan; the main build stays on g++)
   clang-14 libclang-rt-14-dev
+  # the house style (.clang-format; ctest style_clang_format)
+  clang-format-14
   # integration tests: processes, namespaces; tcpdump captures the wire (DDS-Security test)
   iproute2 procps python3 tcpdump
   # uavsim report (PNG plots of a run record)

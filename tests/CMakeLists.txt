@@ -116,3 +116,8 @@ if(UAVSIM_BUILD_DDS AND TARGET uavsim)
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 105 ${CMAKE_CURRENT_BINARY_DIR}/swarm_kill 32 4)
   set_tests_properties(swarm_dds_kill_under_load PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
 endif()
+
+# The house style: every C and C++ source as .clang-format formats it
+# (clang-format-14 from scripts/install-deps.sh; skipped without it).
+add_test(NAME style_clang_format COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(style_clang_format PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS style)

@@ -1,0 +1,28 @@
+#!/bin/sh
+# Checks that every C and C++ source of the project is formatted by
+# .clang-format (clang-format 14, Debian's clang-format-14). Prints each file
+# that differs and exits 1; exits 77 (skipped) without clang-format.
+# Usage: scripts/check-format.sh [SOURCE_DIR]   (fix: add -i, see README)
+set -u
+src=${1:-$(dirname "$0")/..}
+fmt=$(command -v clang-format-14 || command -v clang-format || true)
+if [ -z "$fmt" ]; then
+  echo "clang-format not found (scripts/install-deps.sh installs clang-format-14)" >&2
+  exit 77
+fi
+cd "$src" || exit 1
+files=$(find agent bench cli core dds loader monitor record tests world \
+  -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.c' \) 2>/dev/null | sort)
+bad=0
+for f in $files; do
+  if ! "$fmt" --style=file --dry-run -Werror "$f" >/dev/null 2>&1; then
+    echo "not formatted: $f (run: $fmt -i $f)"
+    bad=$((bad + 1))
+  fi
+done
+n=$(echo "$files" | wc -w)
+if [ "$bad" -ne 0 ]; then
+  echo "$bad of $n files differ from .clang-format"
+  exit 1
+fi
+echo "$n files formatted as .clang-format says"
