@@ -196,7 +196,7 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     const GuidanceError g = WaypointError(to_target, flight);
     e = Eigen::Vector2d(g.elevation_rad, g.heading_rad);
     if (algorithm_.control.capture == WaypointCapture::kTurnCircle) {
-      capture_rate = CaptureYawRate(to_target, flight, algorithm_.control);
+      capture_rate = CaptureYawRate(to_target, spec_.speed_mps * flight, algorithm_.control);
     }
   }
   if (!has_prev_error_) {

@@ -119,6 +119,11 @@ struct AvoidanceConfig {
   double elevation_step_rad = 0.174532925199432958;  // candidate grid (10 deg)
   double max_elevation_rad = 0.523598775598298873;   // |candidate path angle| (30 deg)
   TurnModel turn_model = TurnModel::kAccelLimited;
+  // Candidate cost (core/free_heading.hpp): change from the way-point
+  // direction + turn_cost_weight * change from the flight direction; path
+  // angle changes count vertical_cost_weight times a heading change.
+  double turn_cost_weight = 1.0;
+  double vertical_cost_weight = 1.0;
   // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
   double orca_horizon_s = 10.0;
 };

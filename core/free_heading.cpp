@@ -6,6 +6,21 @@
 #include "core/dynamics.hpp"
 
 namespace uavsim::core {
+namespace {
+
+Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                                  const Eigen::Vector3d& candidate_velocity_mps) {
+  const double share = o.share > 1e-6 ? o.share : 1e-6;
+  const Eigen::Vector3d change = candidate_velocity_mps - own_velocity_mps;
+  Eigen::Vector3d v_eff = own_velocity_mps + change / share;
+  // Vertically the pair has no shared rule like "both to the right": a
+  // climb is credited reciprocally only away from the obstacle's side
+  // (which the obstacle sees mirrored), a climb toward it at face value.
+  if (change.z() * o.position_m.z() >= 0.0) v_eff.z() = candidate_velocity_mps.z();
+  return v_eff;
+}
+
+}  // namespace
 
 std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
   constexpr double kPi = 3.14159265358979323846;
@@ -20,7 +35,9 @@ std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
   std::vector<Entry> e;
   for (int k = -kh; k <= kh; ++k) {
     if (k == kh && std::fabs(kh * hs - kPi) < 1e-9 && kh > 0) continue;  // -pi and +pi coincide
-    for (int j = -ke; j <= ke; ++j) e.push_back({k, j, std::fabs(k * hs) + std::fabs(j * es)});
+    for (int j = -ke; j <= ke; ++j) {
+      e.push_back({k, j, std::fabs(k * hs) + config.vertical_cost_weight * std::fabs(j * es)});
+    }
   }
   // Right (negative yaw offset) before left, level before climbing before
   // descending at equal cost: a deterministic rule both agents share.
@@ -40,8 +57,7 @@ std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
 double FirstConflictTime(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                          const Eigen::Vector3d& candidate_velocity_mps, double horizon_s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double share = o.share > 1e-6 ? o.share : 1e-6;
-  const Eigen::Vector3d v_eff = own_velocity_mps + (candidate_velocity_mps - own_velocity_mps) / share;
+  const Eigen::Vector3d v_eff = EffectiveVelocity(o, own_velocity_mps, candidate_velocity_mps);
   const Eigen::Vector3d u = o.velocity_mps - v_eff;  // obstacle relative to the agent
   const Eigen::Vector3d& s = o.position_m;
   const double r0 = o.safe_radius_m + o.position_radius_m;
@@ -88,11 +104,47 @@ double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& ow
   return t2 < kInf ? lag + t2 : kInf;
 }
 
+double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                      const Eigen::Vector3d& candidate_velocity_mps, double horizon_s) {
+  const Eigen::Vector3d v_eff = EffectiveVelocity(o, own_velocity_mps, candidate_velocity_mps);
+  const Eigen::Vector3d u = o.velocity_mps - v_eff;  // obstacle relative to the agent
+  const Eigen::Vector3d& s = o.position_m;
+  const double r0 = o.safe_radius_m + o.position_radius_m;
+  const double a = o.velocity_radius_mps;
+  const double T = std::max(0.0, horizon_s);
+  // f(t) = |s + u t| - (r0 + a t) is convex: its minimum over [0, T] is at
+  // the stationary point, clamped. With x = t - t_c (t_c the closest
+  // approach, d its distance): |u|^2 x / sqrt(|u|^2 x^2 + d^2) = a gives
+  // x = a d / sqrt(|u|^2 (|u|^2 - a^2)). If |u| <= a, f never rises: t = T.
+  const double uu = u.squaredNorm();
+  double t = T;
+  if (uu > a * a && uu > 1e-18) {
+    const double su = s.dot(u);
+    const double tc = -su / uu;
+    const double d = std::sqrt(std::max(0.0, s.squaredNorm() - su * su / uu));
+    t = std::clamp(tc + a * d / std::sqrt(uu * (uu - a * a)), 0.0, T);
+  }
+  return (s + u * t).norm() - (r0 + a * t);
+}
+
+double ConflictMarginWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                             const Eigen::Vector3d& candidate_velocity_mps, double lag_s, double horizon_s) {
+  if (!(lag_s > 0.0)) return ConflictMargin(o, own_velocity_mps, candidate_velocity_mps, horizon_s);
+  const double lag = std::min(lag_s, horizon_s);
+  const double m1 = ConflictMargin(o, own_velocity_mps, own_velocity_mps, lag);
+  if (lag >= horizon_s) return m1;
+  ConeObstacle later = o;
+  later.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag;
+  later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag;
+  return std::min(m1, ConflictMargin(later, own_velocity_mps, candidate_velocity_mps, horizon_s - lag));
+}
+
 FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
                                     const std::vector<CandidateOffset>& grid, const Eigen::Vector3d& own_velocity_mps,
                                     double speed_mps, double preferred_yaw_rad, double preferred_path_angle_rad,
                                     const AvoidanceConfig& config, const TurnLimits& limits) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kTie = 1e-9;  // margins within this are equal
   const double horizon = config.cone_horizon_s;
   FreeHeadingResult r;
   r.yaw_rad = preferred_yaw_rad;
@@ -119,51 +171,87 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const double le = limits.pitch_accel_radps2 > 0.0 ? std::sqrt(de / limits.pitch_accel_radps2) : 0.0;
     return std::max(ly, le);
   };
+  const double wv = config.vertical_cost_weight;
+  const double wt = config.turn_cost_weight;
+  // Cost of a candidate: its change from the preferred direction plus the
+  // weighted turn from the current flight direction (commitment: a choice
+  // once begun stays cheaper than its mirror image).
+  const auto turn_cost = [&](double yaw, double el) {
+    return std::fabs(WrapAngle(yaw - own_yaw)) + wv * std::fabs(el - own_el);
+  };
   const Eigen::Vector3d preferred = speed_mps * FlightDirection(preferred_path_angle_rad, preferred_yaw_rad);
   const double preferred_lag = lag_for(preferred_yaw_rad, preferred_path_angle_rad);
-  double preferred_first = kInf;
+  double preferred_margin = kInf;
   for (std::size_t i : order) {
-    const double t = FirstConflictTimeWithLag(obstacles[i], own_velocity_mps, preferred, preferred_lag, horizon);
-    if (t < kInf) {
-      r.blocking.push_back(i);
-      preferred_first = std::min(preferred_first, t);
-    }
+    const double m = ConflictMarginWithLag(obstacles[i], own_velocity_mps, preferred, preferred_lag, horizon);
+    if (m <= 0.0) r.blocking.push_back(i);
+    preferred_margin = std::min(preferred_margin, m);
   }
   std::sort(r.blocking.begin(), r.blocking.end());
+  r.worst_margin_m = preferred_margin;
   if (r.blocking.empty()) return r;
   r.preferred_free = false;
 
   const double max_el = config.max_elevation_rad;
-  double best_first = preferred_first;
-  double best_yaw = preferred_yaw_rad, best_el = preferred_path_angle_rad;
-  for (const CandidateOffset& c : grid) {
-    if (c.heading_rad == 0.0 && c.elevation_rad == 0.0) continue;  // the preferred: done
+  const auto valid = [&](const CandidateOffset& c) {
     const double el = preferred_path_angle_rad + c.elevation_rad;
-    if (std::fabs(el) > max_el + 1e-9 && c.elevation_rad != 0.0) continue;
+    return !(std::fabs(el) > max_el + 1e-9 && c.elevation_rad != 0.0);
+  };
+  // 1. The cheapest free candidate. The grid is in ascending preference cost
+  // and the total cost is at least that, so the scan stops once the
+  // preference cost alone reaches the best total.
+  double best_cost = kInf;
+  for (const CandidateOffset& c : grid) {
+    if (c.heading_rad == 0.0 && c.elevation_rad == 0.0) continue;  // the preferred: blocked
+    const double pref_cost = std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad);
+    if (pref_cost >= best_cost) break;
+    if (!valid(c)) continue;
+    const double el = preferred_path_angle_rad + c.elevation_rad;
     const double yaw = WrapAngle(preferred_yaw_rad + c.heading_rad);
+    const double cost = pref_cost + wt * turn_cost(yaw, el);
+    if (cost >= best_cost) continue;
     const Eigen::Vector3d v = speed_mps * FlightDirection(el, yaw);
     const double lag = lag_for(yaw, el);
-    double first = kInf;
+    double m = kInf;
     for (std::size_t i : order) {
-      first = std::min(first, FirstConflictTimeWithLag(obstacles[i], own_velocity_mps, v, lag, horizon));
-      if (first <= best_first) break;  // cannot beat the best so far
+      m = std::min(m, ConflictMarginWithLag(obstacles[i], own_velocity_mps, v, lag, horizon));
+      if (m <= 0.0) break;
     }
-    if (first == kInf) {  // free: the first free candidate in preference order
+    if (m > 0.0) {
+      best_cost = cost;
       r.yaw_rad = yaw;
       r.path_angle_rad = el;
-      r.first_conflict_s = kInf;
-      return r;
-    }
-    if (first > best_first) {
-      best_first = first;
-      best_yaw = yaw;
-      best_el = el;
+      r.worst_margin_m = m;
     }
   }
+  if (best_cost < kInf) return r;
+
+  // 2. Every candidate conflicts: the one whose worst margin (the deepest
+  // predicted intrusion into any inflated safe sphere, over all obstacles)
+  // is smallest wins; equal margins go to the cheaper candidate.
   r.blocked = true;
-  r.yaw_rad = best_yaw;
-  r.path_angle_rad = best_el;
-  r.first_conflict_s = best_first;
+  double best_margin = -kInf;
+  best_cost = kInf;
+  for (const CandidateOffset& c : grid) {
+    if (!valid(c)) continue;
+    const double el = preferred_path_angle_rad + c.elevation_rad;
+    const double yaw = WrapAngle(preferred_yaw_rad + c.heading_rad);
+    const double cost = std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad) + wt * turn_cost(yaw, el);
+    const Eigen::Vector3d v = speed_mps * FlightDirection(el, yaw);
+    const double lag = lag_for(yaw, el);
+    double m = kInf;
+    for (std::size_t i : order) {
+      m = std::min(m, ConflictMarginWithLag(obstacles[i], own_velocity_mps, v, lag, horizon));
+      if (m < best_margin - kTie) break;  // cannot win
+    }
+    if (m > best_margin + kTie || (m >= best_margin - kTie && cost < best_cost)) {
+      best_margin = std::max(best_margin, m);
+      best_cost = cost;
+      r.yaw_rad = yaw;
+      r.path_angle_rad = el;
+      r.worst_margin_m = m;
+    }
+  }
   return r;
 }
 

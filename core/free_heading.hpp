@@ -11,11 +11,20 @@
 // boxes is covered. With reciprocal responsibility the agent takes its Eq. 10
 // share of the change: v_eff = v_a + (v - v_a) / share.
 //
-// The command is the candidate direction closest to the preferred one (the
-// way-point) that is free of the union of the cones; ties go to the agent's
-// right (rules of the air), then level flight. If every candidate is blocked
-// the candidate whose first conflict comes latest wins (the obstacles are
-// thereby prioritised by their time to conflict, [tau]).
+// Each candidate direction gets a margin: the least, over the obstacles and
+// the cone horizon, of the midpoint distance minus the grown safe radius
+// (negative: a predicted intrusion). The command is the free candidate
+// (margin > 0 for every obstacle) of least cost, the cost being its change
+// from the preferred direction (the way-point) plus turn_cost_weight times
+// its change from the current flight direction, vertical changes weighted
+// by vertical_cost_weight. The second term is commitment: once a side is
+// taken it stays cheaper than its mirror image, so symmetric encounters do
+// not flip between sides (or between climbing and descending) from one step
+// to the next. Remaining ties go to the agent's right (rules of the air),
+// then level flight. If no candidate is free, the one with the largest
+// margin wins (the least intrusion, so the nearest and the earliest
+// conflicts weigh most: prioritised by [tau]); inside a safe sphere every
+// separating direction has the same margin and the cost decides.
 // Units: m, s, rad; ENU, agent-centred positions; yaw counter-clockwise.
 #pragma once
 
@@ -44,7 +53,7 @@ struct CandidateOffset {
   double elevation_rad;  // added to the preferred path angle
 };
 // The candidate grid of `config` in preference order: |heading offset| +
-// |elevation offset| ascending, right before left, level before climbing.
+// vertical_cost_weight |elevation offset| ascending, right before left, level before climbing.
 std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config);
 
 // The first time in [0, horizon] at which `candidate_velocity_mps` loses
@@ -57,6 +66,15 @@ double FirstConflictTime(const ConeObstacle& o, const Eigen::Vector3d& own_veloc
 double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                                 const Eigen::Vector3d& candidate_velocity_mps, double lag_s, double horizon_s);
 
+// The margin of `candidate_velocity_mps` against `o` (m): the minimum over
+// t in [0, horizon] of |S_mid + (v_b - v_eff) t| - (R + rho_S + rho_v t).
+// Free if > 0. Closed form (the function is convex in t).
+double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                      const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
+// The same with the turn lag of FirstConflictTimeWithLag.
+double ConflictMarginWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                             const Eigen::Vector3d& candidate_velocity_mps, double lag_s, double horizon_s);
+
 // Limits of the turn model: angular accelerations (rad/s^2).
 struct TurnLimits {
   double yaw_accel_radps2 = 0.2;
@@ -68,7 +86,7 @@ struct FreeHeadingResult {
   bool blocked = false;        // no candidate is free: the latest first conflict won
   double yaw_rad = 0.0;        // chosen direction
   double path_angle_rad = 0.0;
-  double first_conflict_s = std::numeric_limits<double>::infinity();  // of the chosen
+  double worst_margin_m = std::numeric_limits<double>::infinity();  // of the chosen (ConflictMargin)
   std::vector<std::size_t> blocking;  // obstacles (indices) in conflict with the preferred
 };
 

@@ -72,6 +72,8 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Real("elevation_step_rad", &S::elevation_step_rad, Range::kPositive),
       Real("max_elevation_rad", &S::max_elevation_rad, Range::kNonNegative),
       Choice("turn_model", &S::turn_model, {core::TurnModel::kInstant, core::TurnModel::kAccelLimited}),
+      Real("turn_cost_weight", &S::turn_cost_weight, Range::kNonNegative),
+      Real("vertical_cost_weight", &S::vertical_cost_weight, Range::kNonNegative),
       Real("orca_horizon_s", &S::orca_horizon_s, Range::kPositive),
   };
   return keys;

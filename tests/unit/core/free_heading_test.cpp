@@ -101,9 +101,11 @@ TEST(CandidateGrid, PreferenceOrderIsDeterministicRightFirstLevelFirst) {
   // up to +-60 degrees so that +-30 degrees is covered from any preferred
   // path angle, those beyond +-30 degrees absolute are skipped when chosen).
   EXPECT_EQ(g.size(), 72u * 13u);
+  // Ascending preference cost, path-angle changes weighted.
+  const double w = c.vertical_cost_weight;
   for (std::size_t i = 1; i < g.size(); ++i) {
-    EXPECT_LE(std::fabs(g[i - 1].heading_rad) + std::fabs(g[i - 1].elevation_rad),
-              std::fabs(g[i].heading_rad) + std::fabs(g[i].elevation_rad) + 1e-12);
+    EXPECT_LE(std::fabs(g[i - 1].heading_rad) + w * std::fabs(g[i - 1].elevation_rad),
+              std::fabs(g[i].heading_rad) + w * std::fabs(g[i].elevation_rad) + 1e-12);
   }
 }
 
@@ -144,10 +146,11 @@ TEST(ChooseFreeHeading, OverlappingConesGiveTheNearestDirectionFreeOfTheirUnion)
   }
 }
 
-TEST(ChooseFreeHeading, FullyBlockedSetTakesTheLatestFirstConflict) {
+TEST(ChooseFreeHeading, FullyBlockedSetTakesTheLargestMargin) {
   // Obstacles on a shell 12 m around the agent, all closing on it: every
   // candidate direction conflicts. The choice must be the candidate whose
-  // first conflict comes latest (checked by brute force over the grid).
+  // worst margin (deepest predicted intrusion) is least deep, checked by
+  // brute force over the grid.
   AvoidanceConfig c = FullResponsibility();
   const auto g = MakeCandidateGrid(c);
   std::vector<ConeObstacle> obs;
@@ -160,17 +163,95 @@ TEST(ChooseFreeHeading, FullyBlockedSetTakesTheLatestFirstConflict) {
   const auto r = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
   ASSERT_FALSE(r.preferred_free);
   ASSERT_TRUE(r.blocked);
-  double best = -1.0;
+  double best = -kInf;
   for (const CandidateOffset& k : g) {
     if (std::fabs(k.elevation_rad) > c.max_elevation_rad + 1e-9) continue;
     const Eigen::Vector3d v = 18.0 * FlightDirection(k.elevation_rad, k.heading_rad);
-    double first = kInf;
-    for (const ConeObstacle& o : obs) first = std::min(first, FirstConflictTime(o, kEast, v, c.cone_horizon_s));
-    ASSERT_LT(first, kInf) << "a free candidate exists: the geometry does not block everything";
-    best = std::max(best, first);
+    double m = kInf;
+    for (const ConeObstacle& o : obs) m = std::min(m, ConflictMargin(o, kEast, v, c.cone_horizon_s));
+    ASSERT_LE(m, 0.0) << "a free candidate exists: the geometry does not block everything";
+    best = std::max(best, m);
   }
-  EXPECT_NEAR(r.first_conflict_s, best, 1e-12);
-  EXPECT_GT(r.first_conflict_s, 0.0);
+  EXPECT_NEAR(r.worst_margin_m, best, 1e-9);
+  // The chosen direction's margin is what the result says.
+  const Eigen::Vector3d chosen = 18.0 * FlightDirection(r.path_angle_rad, r.yaw_rad);
+  double m = kInf;
+  for (const ConeObstacle& o : obs) m = std::min(m, ConflictMargin(o, kEast, chosen, c.cone_horizon_s));
+  EXPECT_NEAR(m, r.worst_margin_m, 1e-9);
+}
+
+TEST(ConflictMargin, IsTheMinimumOverTheHorizonOfDistanceMinusGrownRadius) {
+  // Brute force over t on a fine grid, for a few geometries with and
+  // without interval radii: the closed form is the minimum (never above
+  // a sample, and within the grid's resolution of the best one).
+  const std::vector<ConeObstacle> cases = {Obstacle({100, 7, 0}, {-18, 0, 0}), Obstacle({100, 30, 5}, {-10, -8, 0}),
+                                           Obstacle({40, -20, 3}, {5, 12, -1}), Obstacle({5, 0, 0}, {0, 0, 0}),
+                                           Obstacle({150, 0, 0}, {18, 0, 0})};
+  for (ConeObstacle o : cases) {
+    for (double rho_v : {0.0, 0.7, 30.0}) {
+      o.position_radius_m = 1.2;
+      o.velocity_radius_mps = rho_v;
+      const double m = ConflictMargin(o, kEast, kEast, 10.0);
+      double brute = kInf;
+      for (int k = 0; k <= 100000; ++k) {
+        const double t = 10.0 * k / 100000.0;
+        const Eigen::Vector3d q = o.position_m + (o.velocity_mps - kEast) * t;
+        brute = std::min(brute, q.norm() - (o.safe_radius_m + 1.2 + rho_v * t));
+      }
+      EXPECT_LE(m, brute + 1e-9);
+      EXPECT_NEAR(m, brute, 1e-3);
+      // Free by the margin exactly when FirstConflictTime finds no entry
+      // (outside the sphere; inside, a separating pair is "free" there).
+      if (o.position_m.norm() > o.safe_radius_m + 1.2) {
+        EXPECT_EQ(m > 0.0, FirstConflictTime(o, kEast, kEast, 10.0) == kInf);
+      }
+    }
+  }
+}
+
+TEST(ConflictMargin, VerticalChangeIsSharedOnlyAwayFromTheObstacle) {
+  // A co-altitude head-on pair with the obstacle 1 m above: a descent (away
+  // from it) counts twice under a 0.5 share, a climb (toward it) once, so
+  // the two agents, each seeing the other on the opposite side, do not both
+  // climb.
+  ConeObstacle o = Obstacle({150, 0, 1}, {-18, 0, 0});
+  o.share = 0.5;
+  const Eigen::Vector3d down = 18.0 * FlightDirection(-0.05, 0.0), up = 18.0 * FlightDirection(0.05, 0.0);
+  ConeObstacle full = o;
+  full.share = 1.0;
+  // Down: the reciprocal margin is larger than the full-responsibility one.
+  EXPECT_GT(ConflictMargin(o, kEast, down, 10.0), ConflictMargin(full, kEast, down, 10.0) + 1.0);
+  // Up: as with full responsibility, but for the horizontal part of the
+  // change (cos 0.05: millimetres here), which is still shared.
+  EXPECT_NEAR(ConflictMargin(o, kEast, up, 10.0), ConflictMargin(full, kEast, up, 10.0), 0.01);
+  // And mirrored: the obstacle below makes the climb the shared one.
+  ConeObstacle below = o;
+  below.position_m.z() = -1.0;
+  ConeObstacle below_full = below;
+  below_full.share = 1.0;
+  EXPECT_GT(ConflictMargin(below, kEast, up, 10.0), ConflictMargin(below_full, kEast, up, 10.0) + 1.0);
+  EXPECT_NEAR(ConflictMargin(below, kEast, down, 10.0), ConflictMargin(below_full, kEast, down, 10.0), 0.01);
+}
+
+TEST(ChooseFreeHeading, CommitmentKeepsTheSideAlreadyTaken) {
+  // A symmetric threat dead ahead of the way-point direction: at rest the
+  // rule of the air picks the right; an agent already turned 20 degrees to
+  // the left keeps the left (turn_cost_weight), and with no commitment it
+  // would cross back to the right.
+  AvoidanceConfig c = FullResponsibility();
+  c.max_elevation_rad = 0.0;  // level candidates only: the side is the question
+  const auto g = MakeCandidateGrid(c);
+  const std::vector<ConeObstacle> obs = {Obstacle({120, 0, 0}, {-18, 0, 0})};
+  const auto level = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
+  ASSERT_FALSE(level.preferred_free);
+  EXPECT_LT(level.yaw_rad, 0.0);
+  const Eigen::Vector3d left = 18.0 * FlightDirection(0.0, 20.0 * kPi / 180.0);
+  const auto kept = ChooseFreeHeading(obs, g, left, 18, 0.0, 0.0, c);
+  ASSERT_FALSE(kept.preferred_free);
+  EXPECT_GT(kept.yaw_rad, 0.0);
+  c.turn_cost_weight = 0.0;
+  const auto flipped = ChooseFreeHeading(obs, g, left, 18, 0.0, 0.0, c);
+  EXPECT_LT(flipped.yaw_rad, 0.0);
 }
 
 TEST(ChooseFreeHeading, HeadOnInsideARingTurnsRightAndStaysClearOfTheRing) {

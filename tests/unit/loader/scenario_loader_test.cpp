@@ -54,7 +54,7 @@ constexpr std::size_t MemberCount() {
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
 static_assert(MemberCount<core::EstimatorConfig>() == 3, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 19, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 21, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 static_assert(MemberCount<core::ProcessNoiseConfig>() == 2, "compare the new ProcessNoiseConfig member below");
@@ -89,6 +89,8 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.elevation_step_rad, b.avoidance.elevation_step_rad);
   EXPECT_EQ(a.avoidance.max_elevation_rad, b.avoidance.max_elevation_rad);
   EXPECT_EQ(a.avoidance.turn_model, b.avoidance.turn_model);
+  EXPECT_EQ(a.avoidance.turn_cost_weight, b.avoidance.turn_cost_weight);
+  EXPECT_EQ(a.avoidance.vertical_cost_weight, b.avoidance.vertical_cost_weight);
   EXPECT_EQ(a.avoidance.orca_horizon_s, b.avoidance.orca_horizon_s);
   EXPECT_EQ(a.control.kp, b.control.kp);
   EXPECT_EQ(a.control.kd, b.control.kd);
