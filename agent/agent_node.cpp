@@ -120,7 +120,7 @@ void AgentNode::HandleAssigns() {
     r.controller = std::make_unique<core::AgentController>(r.slot, r.scenario.agents[r.slot], r.scenario.algorithm,
                                                            r.scenario.dt_s, r.scenario.waypoint_tolerance_m, a.seed());
     r.own = core::InitialStates(r.scenario, a.seed(), a.perturb()).at(r.slot);
-    r.readers_expected = a.state_readers_expected();
+    r.state_readers.assign(a.state_reader_participants().begin(), a.state_reader_participants().end());
     r.slot_prefix.assign(a.slot_participants().begin(), a.slot_participants().end());
     if (r.slot_prefix.size() != r.scenario.agents.size()) {
       log().error("assignment names the participants of {} slots, the scenario has {} agents: ignored",
@@ -146,14 +146,17 @@ void AgentNode::HandleAssigns() {
 
 void AgentNode::MaybePublishInitial() {
   if (!run_ || run_->published_initial) return;
-  // State 0 is our "ready": hold it until every state reader of the run
-  // (other agents, world, monitors) has matched our writer, bounded.
-  const bool matched = state_writer_->matched().count() >= static_cast<int>(run_->readers_expected);
+  // State 0 is our "ready": hold it until the state reader of every
+  // participant the assignment names (world, monitors, peers with
+  // peer-to-peer delivery) has matched our writer, bounded. By identity: a
+  // reader of someone else (another vendor's tool) does not count.
+  std::size_t unmatched = 0;
+  for (const auto& p : run_->state_readers) unmatched += state_writer_->matched().Has(p) ? 0 : 1;
   const bool late = Clock::now() - run_->assigned_at > Seconds(options_.ready_timeout_s);
-  if (!matched && !late) return;
-  if (!matched) {
-    log().warn("state writer matched {} of {} readers after {:.1f} s: publishing state 0 anyway",
-               state_writer_->matched().count(), run_->readers_expected, options_.ready_timeout_s);
+  if (unmatched != 0 && !late) return;
+  if (unmatched != 0) {
+    log().warn("state writer matched {} of the run's {} state readers after {:.1f} s: publishing state 0 anyway",
+               run_->state_readers.size() - unmatched, run_->state_readers.size(), options_.ready_timeout_s);
   }
   state_writer_->Write(dds::ToWire(run_->own, run_->run_id, 0, 0.0));
   run_->published_initial = true;
@@ -278,14 +281,14 @@ void AgentNode::EndRun(const char* why) {
 }
 
 std::optional<int> AgentNode::CheckWorld() {
-  const bool matched = !world_.pinned().empty() && tick_reader_->matched().Has(world_.pinned());
+  const bool matched = dds::Node::WorldMatched(world_, *tick_reader_, *assign_reader_);
   if (!run_ && options_.persist &&
       world_.Check(Clock::now(), matched, tick_reader_->alive_writers()) == dds::WorldWatchdog::Verdict::kGone) {
     log().info("the world left; staying up for the next one (--persist)");
     world_.Forget();
     return std::nullopt;
   }
-  return node_.CheckWorld(world_, *tick_reader_, run_ ? run_->run_id : 0);
+  return node_.CheckWorld(world_, *tick_reader_, *assign_reader_, run_ ? run_->run_id : 0);
 }
 
 }  // namespace uavsim::agent

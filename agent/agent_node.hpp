@@ -58,7 +58,7 @@ class AgentNode {
     core::AgentState own;
     std::uint64_t own_step = 0;  // step of `own`
     bool published_initial = false;
-    std::uint32_t readers_expected = 0;
+    std::vector<std::string> state_readers;  // participants whose state reader must match ours first
     Clock::time_point assigned_at;
     bool hub = true;                    // hub delivery: sense from the tick's snapshot
     std::optional<wire::Tick> pending;  // tick waiting for states

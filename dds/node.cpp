@@ -52,8 +52,14 @@ void Node::Reject(RejectCounter& counter, dds::Reject why, const std::string& so
   }
 }
 
-std::optional<int> Node::CheckWorld(WorldWatchdog& watchdog, const TickReader& ticks, std::uint64_t run_id) {
-  const bool matched = !watchdog.pinned().empty() && ticks.matched().Has(watchdog.pinned());
+bool Node::WorldMatched(const WorldWatchdog& watchdog, const TickReader& ticks, const AssignReader& assigns) {
+  const std::string& p = watchdog.pinned();
+  return !p.empty() && (ticks.matched().Has(p) || assigns.matched().Has(p));
+}
+
+std::optional<int> Node::CheckWorld(WorldWatchdog& watchdog, const TickReader& ticks, const AssignReader& assigns,
+                                    std::uint64_t run_id) {
+  const bool matched = WorldMatched(watchdog, ticks, assigns);
   switch (watchdog.Check(WorldWatchdog::Clock::now(), matched, ticks.alive_writers())) {
     case WorldWatchdog::Verdict::kFine: return std::nullopt;
     case WorldWatchdog::Verdict::kSilent:
@@ -61,8 +67,8 @@ std::optional<int> Node::CheckWorld(WorldWatchdog& watchdog, const TickReader& t
                   core::Hex16(run_id));
       return kExitWorldLost;
     case WorldWatchdog::Verdict::kGone:
-      log().error("the world's tick writer is gone ({}): world lost, exiting",
-                  matched ? "liveliness lost" : "unmatched");
+      log().error("the world is gone ({}): world lost, exiting",
+                  matched ? "its tick writer's liveliness lost" : "its participant left");
       return kExitWorldLost;
   }
   return std::nullopt;

@@ -66,9 +66,12 @@ class Node {
   void Reject(RejectCounter& counter, Reject why, const std::string& source, const std::string& what,
               const std::string& context = "", const std::string& detail = "");
 
-  // Runs `watchdog` against the tick reader; logs and returns kExitWorldLost
+  // The pinned world is matched on the tick or the assignment reader.
+  static bool WorldMatched(const WorldWatchdog& watchdog, const TickReader& ticks, const AssignReader& assigns);
+  // Runs `watchdog` against the tick and assignment readers; logs and returns kExitWorldLost
   // when the world is lost. `run_id` names the current run in the log line.
-  std::optional<int> CheckWorld(WorldWatchdog& watchdog, const TickReader& ticks, std::uint64_t run_id);
+  std::optional<int> CheckWorld(WorldWatchdog& watchdog, const TickReader& ticks, const AssignReader& assigns,
+                                std::uint64_t run_id);
 
  private:
   NodeOptions options_;

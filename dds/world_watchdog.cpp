@@ -21,6 +21,7 @@ WorldWatchdog::WorldWatchdog(double world_timeout_s, double start_timeout_s)
 void WorldWatchdog::Forget() {
   pinned_.clear();
   seen_alive_ = false;
+  seen_matched_ = false;
 }
 
 void WorldWatchdog::RunStarted(Clock::time_point now) {
@@ -38,9 +39,11 @@ void WorldWatchdog::Ticked(Clock::time_point now) {
 
 WorldWatchdog::Verdict WorldWatchdog::Check(Clock::time_point now, bool world_matched, int alive_writers) {
   world_matched = world_matched && !pinned_.empty();
+  if (world_matched) seen_matched_ = true;
   if (world_matched && alive_writers > 0) seen_alive_ = true;
   if (in_run_ && now - last_tick_at_ > std::chrono::duration<double>(limit_s())) return Verdict::kSilent;
-  if (seen_alive_ && (!world_matched || alive_writers == 0)) return Verdict::kGone;
+  if (seen_matched_ && !world_matched) return Verdict::kGone;    // its participant left
+  if (seen_alive_ && alive_writers == 0) return Verdict::kGone;  // its tick writer's liveliness lost
   return Verdict::kFine;
 }
 

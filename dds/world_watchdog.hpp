@@ -10,8 +10,12 @@
 //    longest of the last 64 intervals on a slow (loaded, large) run, at most
 //    60 s; a slow machine is not a dead world;
 //  - once the pinned world's tick writer was seen matched and alive, it
-//    being unmatched or not alive any more means the world left.
-// The node feeds it the tick reader's view of the pinned prefix (Check).
+//    being unmatched or not alive any more means the world left;
+//  - once the pinned world's participant was seen matched on any of the
+//    node's readers (ticks, assignments), it being matched on none any more
+//    means the world left, even if its tick writer never matched (a
+//    discovery that had not completed when the world ended).
+// The node feeds it its readers' view of the pinned prefix (Check).
 #pragma once
 
 #include <chrono>
@@ -52,8 +56,9 @@ class WorldWatchdog {
   // The silence allowed now: the adaptive deadline once the run ticked, else start_timeout_s.
   double limit_s() const { return ticked_ ? deadline_.deadline_s() : start_timeout_s_; }
 
-  // `world_matched`: the tick reader is matched with the pinned prefix
-  // (false when nothing is pinned); `alive_writers`: its live tick writers.
+  // `world_matched`: one of the node's readers (ticks, assignments) is
+  // matched with the pinned prefix (false when nothing is pinned);
+  // `alive_writers`: the tick reader's live writers.
   Verdict Check(Clock::time_point now, bool world_matched, int alive_writers);
 
  private:
@@ -64,6 +69,7 @@ class WorldWatchdog {
   bool in_run_ = false;
   bool ticked_ = false;
   bool seen_alive_ = false;
+  bool seen_matched_ = false;
   Clock::time_point last_tick_at_{};
 };
 

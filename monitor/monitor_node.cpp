@@ -72,7 +72,17 @@ int MonitorNode::Run() {
     // Ticks waiting in the reader mean the world is not silent: the monitor
     // is behind (recording a large swarm takes longer than flying it).
     if (tick_reader_->unread() == 0) {
-      if (auto rc = node_.CheckWorld(world_, *tick_reader_, current_run_.value_or(0))) return *rc;
+      if (auto rc = node_.CheckWorld(world_, *tick_reader_, *assign_reader_, current_run_.value_or(0))) {
+        // A world that left between runs, or after the current run's
+        // outcome, is the end of the work, even when its shutdown command
+        // never reached us (a tick reader that had not matched yet): record
+        // what is complete and leave cleanly.
+        const bool awaiting_outcome =
+            current_run_ && runs_.count(*current_run_) != 0 && !runs_.at(*current_run_).summary;
+        if (awaiting_outcome) return *rc;
+        log().warn("the world left without a shutdown command reaching this monitor: exiting");
+        break;
+      }
     }
     // States come one per agent per step: wake once per step's worth of them.
     std::uint64_t batch = 1;

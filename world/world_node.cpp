@@ -57,13 +57,12 @@ bool WorldNode::Reachable(const std::string& prefix, bool agent) const {
   return common && event_writer_->matched().Has(prefix) && outcome_writer_->matched().Has(prefix);
 }
 
-bool WorldNode::WaitForPeers(std::vector<Peer>& agents) {
+bool WorldNode::WaitForPeers(std::vector<Peer>& agents, std::vector<Peer>& monitors) {
   const auto deadline = Clock::now() + Seconds(options_.join_timeout_s);
   for (;;) {
     admission_.Update(*join_reader_);
     agents = admission_.Ready(wire::ROLE_AGENT, [&](const std::string& p) { return Reachable(p, true); });
-    const auto monitors =
-        admission_.Ready(wire::ROLE_MONITOR, [&](const std::string& p) { return Reachable(p, false); });
+    monitors = admission_.Ready(wire::ROLE_MONITOR, [&](const std::string& p) { return Reachable(p, false); });
     if (agents.size() >= options_.agents && monitors.size() >= options_.monitors) {
       agents.resize(options_.agents);
       return true;
@@ -89,12 +88,12 @@ int WorldNode::Run() {
              options_.monitors, options_.node.domain_id);
   int rc = dds::kExitOk;
   for (std::uint32_t r = 0; r < options_.runs && rc == dds::kExitOk; ++r) {
-    std::vector<Peer> agents;
-    if (!WaitForPeers(agents)) {
+    std::vector<Peer> agents, monitors;
+    if (!WaitForPeers(agents, monitors)) {
       rc = stop().requested() ? dds::kExitInterrupted : dds::kExitJoinTimeout;
       break;
     }
-    rc = RunOnce(options_.seed + r, agents);
+    rc = RunOnce(options_.seed + r, agents, monitors);
   }
   Shutdown();
   return rc;

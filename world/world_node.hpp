@@ -61,10 +61,10 @@ class WorldNode {
 
  private:
   using Clock = std::chrono::steady_clock;
-  bool WaitForPeers(std::vector<Peer>& agents);
+  bool WaitForPeers(std::vector<Peer>& agents, std::vector<Peer>& monitors);
   bool Reachable(const std::string& prefix, bool agent) const;
   // One run; returns an exit code (dds::kExitOk when it completed).
-  int RunOnce(std::uint64_t seed, const std::vector<Peer>& agents);
+  int RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, const std::vector<Peer>& monitors);
   // Waits for the states `step` of `expect` (agent ids); fills `got`. Ids
   // silent past `deadline` (or whose participant is gone) come back in
   // `missing`. Returns false if interrupted.

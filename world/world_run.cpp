@@ -25,17 +25,19 @@ std::uint64_t NewRunId() {
 
 }  // namespace
 
-int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
+int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, const std::vector<Peer>& monitors) {
   const std::uint64_t run_id = NewRunId();
   const std::uint32_t n = static_cast<std::uint32_t>(scenario_.agents.size());
   const std::vector<std::uint32_t> plan = PlanSlots(agents, n, log());
   slot_prefix_.assign(n, std::string());
   run_rejects_.Reset();
   for (std::size_t i = 0; i < agents.size(); ++i) slot_prefix_[plan[i]] = agents[i].prefix;
-  // Every state writer should reach the world and the monitors, and with
+  // Every state writer must reach the world and the monitors, and with
   // peer-to-peer delivery each agent's reader (its own included: Fast DDS
-  // matches endpoints of one participant).
-  const std::uint32_t readers_expected = (options_.hub_delivery ? 0 : n) + 1 + options_.monitors;
+  // matches endpoints of one participant), named by participant.
+  std::vector<std::string> state_readers{node_.participant().prefix()};
+  for (const auto& m : monitors) state_readers.push_back(m.prefix);
+  if (!options_.hub_delivery) state_readers.insert(state_readers.end(), slot_prefix_.begin(), slot_prefix_.end());
   for (std::size_t i = 0; i < agents.size(); ++i) {
     wire::Assign a;
     a.instance_id(agents[i].instance_id);
@@ -45,7 +47,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents) {
     a.perturb(options_.perturb);
     a.scenario_yaml(scenario_yaml_);
     a.agent_count(n);
-    a.state_readers_expected(readers_expected);
+    a.state_reader_participants(state_readers);
     a.slot_participants(slot_prefix_);
     a.delivery(options_.hub_delivery ? wire::DELIVERY_HUB : wire::DELIVERY_P2P);
     assign_writer_->Write(a);

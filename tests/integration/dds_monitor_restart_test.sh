@@ -77,7 +77,11 @@ rc=$?
 i=0
 while kill -0 "$monitor" 2>/dev/null; do
   i=$((i + 1))
-  if [ "$i" -gt 150 ]; then echo "the restarted monitor still runs 15 s after the world" >&2; exit 1; fi
+  if [ "$i" -gt 150 ]; then
+    echo "the restarted monitor still runs 15 s after the world; its log:" >&2
+    tail -n 30 "$work/monitor.log" >&2
+    exit 1
+  fi
   sleep 0.1
 done
 wait "$monitor"

@@ -101,8 +101,22 @@ expect_hash() {  # name hash rc
 case "$mode" in
 hash)
   make_security "$work/sec" 2
-  run_uavsim secure --secure "$work/sec" --domain "$domain"
-  expect_hash secure "$hash" $?
+  # A secured start whose join never arrives (Fast DDS 2.9 resends a lost
+  # authentication handshake message a bounded number of times; once in a
+  # full parallel ctest run on 2 cores one agent's handshake with the world
+  # never completed within the 30 s join) is an availability failure, not a
+  # wrong result: reported and retried, at most three attempts. The hash of
+  # the run that completes is strict.
+  attempt=1
+  until run_uavsim "secure-$attempt" --secure "$work/sec" --domain "$domain" --join-timeout-s 30; do
+    grep -qE "join timeout|not every process joined" "$work/secure-$attempt.err" ||
+      { cat "$work/secure-$attempt.out" "$work/secure-$attempt.err" >&2; fail "secure-$attempt: uavsim run failed after the join"; }
+    echo "NOTE: secured run attempt $attempt did not complete its join:"
+    grep -E "join timeout|not every process" "$work/secure-$attempt.err" | sed 's/^/NOTE:   /'
+    [ "$attempt" -ge 3 ] && { cat "$work/secure-$attempt.err" >&2; fail "the secured run did not complete in $attempt attempts"; }
+    attempt=$((attempt + 1))
+  done
+  expect_hash "secure-$attempt" "$hash" 0
   # By hand, each agent with a key of its own (agent-0, agent-1), over UDP
   # only (nothing left in /dev/shm).
   python3 "$src/tests/security/udp_only_profiles.py" "$src/config/dds/uavsim_profiles.xml" "$work/udp.xml" \

@@ -87,6 +87,17 @@ TEST(WorldWatchdog, ThePinnedWritersLeavingIsLostOnlyOnceItWasSeenAlive) {
   EXPECT_EQ(u.Check(t0, false, 1), Verdict::kGone) << "unmatched (another writer alive does not count)";
 }
 
+TEST(WorldWatchdog, TheWorldsParticipantLeavingIsLostEvenIfItsTickWriterNeverMatched) {
+  // A restarted monitor matched the world's assignment writer, not yet its
+  // tick writer (no liveliness seen), when the world ended.
+  WorldWatchdog w(3.0, 12.0);
+  w.Pin("aa");
+  EXPECT_EQ(w.Check(t0, false, 0), Verdict::kFine) << "never matched: nothing to lose";
+  EXPECT_EQ(w.Check(t0, true, 0), Verdict::kFine) << "matched through the assignments only";
+  EXPECT_EQ(w.Check(t0, true, 0), Verdict::kFine) << "no liveliness was ever seen: not lost for that";
+  EXPECT_EQ(w.Check(t0, false, 0), Verdict::kGone) << "matched on no reader any more: the participant left";
+}
+
 TEST(WorldWatchdog, ForgettingTheWorldForgetsThatItWasSeen) {
   WorldWatchdog w(3.0, 12.0);
   w.Pin("aa");
