@@ -1,6 +1,7 @@
 // Google Benchmark of the core: one agent step (sense + estimate + avoid +
 // control + integrate) with 1, 2, 5, 10 and 50 obstacles in sensor range,
-// and one whole S3 run in-process.
+// with the default preset and with "interval-greedy" (the default before
+// issue 12) side by side, and one whole S3 run in-process.
 //   build/bench/core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <cmath>
 #include <string>
@@ -19,12 +20,14 @@ constexpr double kPi = 3.14159265358979323846;
 // The observer flies east from the origin; n obstacles start on a 200 m
 // circle ahead of it and converge on points near its path, so every one is
 // tracked and most are threats. Every 40 steps the encounter starts again.
-void BM_AgentStep(benchmark::State& state) {
+// `preset`: the configuration (the default, or "interval-greedy", the
+// default before issue 12, for a before/after comparison in one sitting).
+void AgentStep(benchmark::State& state, const AlgorithmConfig& algorithm) {
   const int n = static_cast<int>(state.range(0));
   AgentSpec spec;
   spec.name = "own";
   spec.waypoints_enu_m = {Eigen::Vector3d(5000, 0, 0)};
-  AgentController ctl(0, spec, AlgorithmConfig{}, 0.25, 2.0, 1);
+  AgentController ctl(0, spec, algorithm, 0.25, 2.0, 1);
   AgentState own;
   own.attitude_rad = Eigen::Vector3d(0, 0, 0);
   own.velocity_enu_mps = Eigen::Vector3d(18, 0, 0);
@@ -53,7 +56,10 @@ void BM_AgentStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+void BM_AgentStep(benchmark::State& state) { AgentStep(state, AlgorithmConfig{}); }
+void BM_AgentStepGreedy(benchmark::State& state) { AgentStep(state, *PresetConfig("interval-greedy")); }
 BENCHMARK(BM_AgentStep)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AgentStepGreedy)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
 
 void BM_S3RunInProcess(benchmark::State& state) {
   const Scenario s =

@@ -22,10 +22,13 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
     return c;
   }
   if (name == "interval-greedy") {
-    // Algorithm 1's greedy intersection and the paper's PD way-point
-    // guidance everywhere, by name (the defaults before issue 12).
+    // The defaults before issue 12: Algorithm 1's greedy intersection, the
+    // paper's PD way-point guidance everywhere, the estimator's window of 8
+    // samples and 1 m/s^2 relative acceleration bound.
     c.avoidance.resolution = MultiObstacleResolution::kGreedyIntersection;
     c.control.capture = WaypointCapture::kPd;
+    c.estimator.window_samples = 8;
+    c.estimator.rel_accel_bound_mps2 = 1.0;
     return c;
   }
   if (name == "interval-free-heading") {

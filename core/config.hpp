@@ -29,10 +29,15 @@ enum class VelocityEstimatorMode {
                         // intersected with the propagated previous estimate
 };
 
+// The window and the bound of the default (issue 12): with m = 8 and 1 m/s^2
+// the box missed the true relative velocity in 42 % of the close-range
+// (< 40 m) steps of a ring_16 run, whose agents turn at up to ~5 m/s^2
+// each; with m = 4 and 4 m/s^2 it held it in all of them (docs/RESULTS.md).
+// 4 m/s^2 is measured, not a physical bound (that is 2 V w_max ~ 38 m/s^2).
 struct EstimatorConfig {
   VelocityEstimatorMode mode = VelocityEstimatorMode::kSetMembership;
-  int window_samples = 8;             // m: difference over m steps (set-membership)
-  double rel_accel_bound_mps2 = 1.0;  // bound on the relative acceleration, per axis
+  int window_samples = 4;             // m: difference over m steps (set-membership)
+  double rel_accel_bound_mps2 = 4.0;  // bound on the relative acceleration, per axis
 };
 
 enum class AvoidanceMode {
@@ -111,7 +116,7 @@ struct AvoidanceConfig {
   NegativeTau negative_tau = NegativeTau::kKeep;
   UnusableSet unusable_set = UnusableSet::kWholeCircle;
   // Multi-obstacle resolution (issue 12).
-  MultiObstacleResolution resolution = MultiObstacleResolution::kGreedyIntersection;
+  MultiObstacleResolution resolution = MultiObstacleResolution::kFreeHeading;
   // Free-heading resolution (core/free_heading.hpp).
   Responsibility responsibility = Responsibility::kReciprocal;
   double cone_horizon_s = 10.0;                      // conflicts further ahead are free
@@ -148,7 +153,7 @@ struct ControlConfig {
   double max_yaw_accel_radps2 = 0.2;
   double max_rate_radps = 1.0471975511965976;  // pi/3
   double max_pitch_rad = 1.0471975511965976;   // |pitch| limit (pi/3)
-  WaypointCapture capture = WaypointCapture::kPd;
+  WaypointCapture capture = WaypointCapture::kTurnCircle;
   // Turn-circle capture applies within this many minimum turn radii of the
   // way-point, tracks at most this fraction of the rate limit, and converges
   // on the commanded yaw rate with this gain (rad/s^2 per rad/s).
@@ -166,10 +171,10 @@ struct AlgorithmConfig {
 };
 
 // Names of the presets: "off", "point", "orca", "interval-paper",
-// "interval-greedy" (greedy intersection and PD guidance by name: today the
-// same as "interval"), "interval-free-heading" (free-heading resolution and
-// turn-circle capture, issue 12; not the default: it measured worse in
-// dense rings, docs/RESULTS.md), "interval" (the project defaults).
+// "interval-greedy" (the defaults before issue 12: greedy intersection, PD
+// guidance, estimator window 8 and 1 m/s^2), "interval-free-heading"
+// (free-heading resolution and turn-circle capture by name: today the same
+// as "interval"), "interval" (the project defaults).
 std::vector<std::string> PresetNames();
 // The preset's configuration, or nullopt for an unknown name.
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name);

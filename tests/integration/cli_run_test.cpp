@@ -104,7 +104,7 @@ TEST(CliRun, InProcessRunPrintsTheSameSummaryLines) {
   options.keep_states = false;
   const auto reference = core::RunInProcess(s, s.default_seed, options);
   EXPECT_EQ(run.out().rfind("scenario s2_head_on, seed 1, 2 agents\n", 0), 0u) << run.out();
-  EXPECT_NE(run.out().find("\noutcome: s2_head_on seed 1: 140 steps"), std::string::npos) << run.out();
+  EXPECT_NE(run.out().find("\noutcome: s2_head_on seed 1: 139 steps"), std::string::npos) << run.out();
   EXPECT_NE(run.out().find("\nstate hash: " + Hex(reference.outcome.state_hash) + "\n"), std::string::npos)
       << run.out();
   EXPECT_NE(run.out().find("\nwall time: "), std::string::npos) << run.out();

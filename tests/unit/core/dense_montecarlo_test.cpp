@@ -2,10 +2,14 @@
 // (seeds 1..100, Table II noise) with the default preset: at most 1 collided
 // run and at least 99.5 % of way-points. Two threads, one run per task.
 //
-// DISABLED: the targets are not met yet (measured on these seeds: default
-// "interval" 8/100 collided runs, 1466/1600 way-points; the free-heading
-// preset 95/100 collided). Run it with --gtest_also_run_disabled_tests; enable
-// it in the commit that makes the default meet the targets.
+// Measured on these seeds with the default (free-heading resolution,
+// turn-circle capture, estimator window 4 and 4 m/s^2): 4/100 collided runs,
+// 1600/1600 way-points (the defaults before issue 12, interval-greedy:
+// 8/100 and 1466/1600). So the way-point target is met and asserted, the
+// collision target is not: Ring16MeetsTheCollisionTarget stays DISABLED
+// (run it with --gtest_also_run_disabled_tests) and
+// Ring16DefaultPresetHoldsItsMeasuredResult guards the measured 4/100
+// against regressions.
 #include <atomic>
 #include <string>
 #include <thread>
@@ -19,13 +23,19 @@
 namespace uavsim::core {
 namespace {
 
-TEST(DenseMonteCarlo, DISABLED_Ring16DefaultPresetMeetsTheTargets) {
+struct Tally {
+  int collided = 0;
+  std::uint64_t reached = 0, total = 0;
+};
+
+Tally RunRing16() {
   const Scenario s = loader::LoadScenarioFile(std::string(UAVSIM_SOURCE_DIR) + "/config/scenarios/ring_16.yaml");
-  ASSERT_EQ(s.agents.size(), 16u);
+  EXPECT_EQ(s.agents.size(), 16u);
   // The scenario file must use the default preset, or this tests something else.
   const AlgorithmConfig def = *PresetConfig("interval");
-  ASSERT_EQ(s.algorithm.avoidance.resolution, def.avoidance.resolution);
-  ASSERT_EQ(s.algorithm.control.capture, def.control.capture);
+  EXPECT_EQ(s.algorithm.avoidance.resolution, def.avoidance.resolution);
+  EXPECT_EQ(s.algorithm.control.capture, def.control.capture);
+  EXPECT_EQ(s.algorithm.estimator.window_samples, def.estimator.window_samples);
   constexpr int kRuns = 100;
   std::vector<Outcome> outcomes(kRuns);
   std::atomic<int> next{0};
@@ -38,16 +48,26 @@ TEST(DenseMonteCarlo, DISABLED_Ring16DefaultPresetMeetsTheTargets) {
   std::thread t1(worker), t2(worker);
   t1.join();
   t2.join();
-  int collided = 0;
-  std::uint64_t reached = 0, total = 0;
+  Tally t;
   for (const Outcome& r : outcomes) {
-    collided += r.Collided() ? 1 : 0;
-    reached += r.waypoints_reached;
-    total += r.waypoints_total;
+    t.collided += r.Collided() ? 1 : 0;
+    t.reached += r.waypoints_reached;
+    t.total += r.waypoints_total;
   }
-  ASSERT_EQ(total, 1600u);
-  EXPECT_LE(collided, 1) << collided << " collided runs of 100";
-  EXPECT_GE(static_cast<double>(reached), 0.995 * total) << reached << "/" << total << " way-points";
+  return t;
+}
+
+TEST(DenseMonteCarlo, Ring16DefaultPresetHoldsItsMeasuredResult) {
+  const Tally t = RunRing16();
+  ASSERT_EQ(t.total, 1600u);
+  EXPECT_GE(static_cast<double>(t.reached), 0.995 * t.total) << t.reached << "/" << t.total << " way-points";
+  EXPECT_LE(t.collided, 4) << t.collided << " collided runs of 100 (measured: 4)";
+}
+
+TEST(DenseMonteCarlo, DISABLED_Ring16MeetsTheCollisionTarget) {
+  const Tally t = RunRing16();
+  ASSERT_EQ(t.total, 1600u);
+  EXPECT_LE(t.collided, 1) << t.collided << " collided runs of 100";
 }
 
 }  // namespace
