@@ -23,12 +23,13 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
   }
   if (name == "interval-greedy") {
     // The defaults before issue 12: Algorithm 1's greedy intersection, the
-    // paper's PD way-point guidance everywhere, the estimator's window of 8
-    // samples and 1 m/s^2 relative acceleration bound.
+    // paper's PD way-point guidance everywhere with Kp 0.3, the estimator's
+    // window of 8 samples and 1 m/s^2 relative acceleration bound.
     c.avoidance.resolution = MultiObstacleResolution::kGreedyIntersection;
     c.control.capture = WaypointCapture::kPd;
     c.estimator.window_samples = 8;
     c.estimator.rel_accel_bound_mps2 = 1.0;
+    c.control.kp = 0.3;
     return c;
   }
   if (name == "interval-free-heading") {
@@ -43,6 +44,7 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
     // vector-space intersection that stops at the first empty one, Eq. 10 in
     // interval arithmetic, OpenMAS's safety factor 1.2, no symmetry breaking.
     c.estimator.mode = VelocityEstimatorMode::kPaperDifference;
+    c.control.kp = 0.3;  // Table I
     c.avoidance.safety_factor = 1.2;
     c.avoidance.intersection_space = IntersectionSpace::kVector;
     c.avoidance.empty_policy = EmptyIntersectionPolicy::kStop;

@@ -144,9 +144,15 @@ struct ProcessNoiseConfig {
   bool Enabled() const { return position_sigma_m > 0.0 || attitude_sigma_rad > 0.0; }
 };
 
-// Eq. 17 and Table I (OpenMAS numbers).
+// Eq. 17 and Table I (OpenMAS numbers), but Kp: with the derivative on the
+// per-step error difference (Kd dt = 2.5 s) the paper's Kp 0.3 leaves a
+// closed-loop pole at 0.13 1/s, an 8 s time constant, too slow to follow an
+// avoidance command (the free-heading turn model assumes 1-2 s). Kp 0.6
+// (pole 0.27 1/s, 3.7 s) is the default since issue 12; interval-greedy and
+// interval-paper keep 0.3. Measured: ring_16 4/100 collided runs with 0.3,
+// 2/100 with 0.6, 0/100 with 1.0, which lets S1 collide in 1/100.
 struct ControlConfig {
-  double kp = 0.3;
+  double kp = 0.6;
   double kd = 10.0;
   double max_roll_accel_radps2 = 0.05;
   double max_pitch_accel_radps2 = 0.2;

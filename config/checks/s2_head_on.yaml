@@ -1,16 +1,16 @@
 # Expectations of `uavsim run --in-process config/scenarios/s2_head_on.yaml
 # --seed 1 --record FILE.db`, checked with `uavsim check FILE.db THIS_FILE`.
-# Seed 1 gives: no collision, A1-A2 minimum clearance 11.81 m at t = 13.88 s,
+# Seed 1 gives: no collision, A1-A2 minimum clearance 18.66 m at t = 13.89 s,
 # A1 and A2 at their way-points at 34.75 s (all_arrived, 139 steps),
 # well under 100 us for the slowest agent step. The thresholds keep a margin
 # below that; the state hash pins the run bit for bit (it changes with any
 # change of the core's arithmetic: then re-run, look, and update it here).
 no_collision: true
 min_clearance_m:
-  A1-A2: 10.0
+  A1-A2: 15.0
 waypoints_reached_by_s: 36
 end_reason: all_arrived
-state_hash: "8696c32c018d4826"
+state_hash: "2d88891d6083d959"
 # An agent step takes 5-70 us here, but a few reach 2 ms when ctest runs
 # jobs in parallel (the process is preempted). 50 ms, a fifth of the
 # real-time budget dt = 250 ms, leaves wide room for that and still catches a

@@ -1,17 +1,17 @@
 # Expectations of `uavsim run --in-process config/scenarios/s3_concentric.yaml
 # --seed 1 --record FILE.db`, checked with `uavsim check FILE.db THIS_FILE`.
-# Seed 1 gives: no collision, minimum clearances A1-A2 15.46 m, A1-A3
-# 15.09 m, A2-A3 13.72 m (all near t = 14 s), every agent at its way-point by
+# Seed 1 gives: no collision, minimum clearances A1-A2 22.13 m, A1-A3
+# 20.93 m, A2-A3 20.01 m (all near t = 14 s), every agent at its way-point by
 # 34.75 s (all_arrived, 139 steps), well under 100 us for the slowest agent
 # step. The thresholds keep a margin below that; the state hash pins the run
 # bit for bit (it changes with any change of the core's arithmetic: then
 # re-run, look, and update it here).
 no_collision: true
 min_clearance_m:
-  default: 12.0
+  default: 15.0
 waypoints_reached_by_s: 36
 end_reason: all_arrived
-state_hash: "760c1bfaeaabd4d6"
+state_hash: "c78e8054d2b4d752"
 # An agent step takes 5-70 us here, but a few reach 2 ms when ctest runs
 # jobs in parallel (the process is preempted). 50 ms, a fifth of the
 # real-time budget dt = 250 ms, leaves wide room for that and still catches a

@@ -3,12 +3,12 @@
 // run and at least 99.5 % of way-points. Two threads, one run per task.
 //
 // Measured on these seeds with the default (free-heading resolution,
-// turn-circle capture, estimator window 4 and 4 m/s^2): 4/100 collided runs,
-// 1600/1600 way-points (the defaults before issue 12, interval-greedy:
+// turn-circle capture, estimator window 4 and 4 m/s^2, Kp 0.6): 2/100
+// collided runs, 1600/1600 way-points (the defaults before issue 12, interval-greedy:
 // 8/100 and 1466/1600). So the way-point target is met and asserted, the
 // collision target is not: Ring16MeetsTheCollisionTarget stays DISABLED
 // (run it with --gtest_also_run_disabled_tests) and
-// Ring16DefaultPresetHoldsItsMeasuredResult guards the measured 4/100
+// Ring16DefaultPresetHoldsItsMeasuredResult guards the measured 2/100
 // against regressions.
 #include <atomic>
 #include <string>
@@ -61,7 +61,7 @@ TEST(DenseMonteCarlo, Ring16DefaultPresetHoldsItsMeasuredResult) {
   const Tally t = RunRing16();
   ASSERT_EQ(t.total, 1600u);
   EXPECT_GE(static_cast<double>(t.reached), 0.995 * t.total) << t.reached << "/" << t.total << " way-points";
-  EXPECT_LE(t.collided, 4) << t.collided << " collided runs of 100 (measured: 4)";
+  EXPECT_LE(t.collided, 2) << t.collided << " collided runs of 100 (measured: 2)";
 }
 
 TEST(DenseMonteCarlo, DISABLED_Ring16MeetsTheCollisionTarget) {
