@@ -20,7 +20,7 @@ stop_all() {
   sleep 5
   kill -KILL "$pid" 2>/dev/null
 }
-# Wait (at most 30 s) for the monitor child, then 4 s more: well into the run.
+# Wait (at most 30 s) for the monitor child.
 mon=""
 i=0
 while [ -z "$mon" ] && [ "$i" -lt 300 ]; do
@@ -33,7 +33,26 @@ if [ -z "$mon" ]; then
   stop_all
   exit 1
 fi
-sleep 4
+# Then until the monitor has recorded a step (at most 60 s: a loaded machine
+# can take longer than a few seconds to join), and 2 s more: mid-run.
+recorded() {
+  "$python" - "$db" <<'PY' 2>/dev/null
+import sqlite3, sys
+con = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
+sys.exit(0 if con.execute("SELECT count(*) FROM states").fetchone()[0] > 0 else 1)
+PY
+}
+i=0
+until recorded; do
+  if [ "$i" -ge 300 ] || ! kill -0 "$pid" 2>/dev/null; then
+    echo "the monitor recorded no step within 60 s (or the run ended)" >&2
+    stop_all
+    exit 1
+  fi
+  sleep 0.2
+  i=$((i + 1))
+done
+sleep 2
 kill -KILL "$mon"
 echo "killed uavsim-monitor (pid $mon)"
 # The run goes on without the monitor; bound the wait at 90 s.
