@@ -25,11 +25,13 @@ trap cleanup EXIT
 trap 'exit 130' INT TERM HUP
 
 shm_files_of_domain() {
-  local lo=$((7400 + 250 * $1)) hi=$((7400 + 250 * $1 + 249)) f p
-  for f in $(ls /dev/shm 2>/dev/null); do
-    p=$(echo "$f" | sed -n 's/^\(sem\.\)\{0,1\}fastrtps_port\([0-9]*\).*/\2/p')
-    [ -n "$p" ] && [ "$p" -ge "$lo" ] && [ "$p" -le "$hi" ] && echo "$f"
-  done
+  # One awk pass: /dev/shm may hold thousands of files of other processes.
+  ls /dev/shm 2>/dev/null | awk -v lo=$((7400 + 250 * $1)) -v hi=$((7400 + 250 * $1 + 249)) '{
+    s = $0; sub(/^sem\./, "", s)
+    if (s !~ /^fastrtps_port[0-9]/) next
+    p = s; sub(/^fastrtps_port/, "", p); sub(/[^0-9].*$/, "", p)
+    if (p + 0 >= lo && p + 0 <= hi) print $0
+  }'
 }
 
 # run_bounded NAME DOMAIN ARGS...: uavsim run, at most 60 s; sets $rc, $hash.
