@@ -17,7 +17,12 @@
 # RUN_TIMEOUT_S (default 900) caps one distributed run (reported as
 # "timeout"); WORLD_ARGS / AGENT_ARGS extra arguments (e.g. a delivery mode);
 # DOMAIN_BASE (default 100) and DOMAIN_COUNT (default 4): runs cycle through
-# DDS domains DOMAIN_BASE .. DOMAIN_BASE+DOMAIN_COUNT-1.
+# DDS domains DOMAIN_BASE .. DOMAIN_BASE+DOMAIN_COUNT-1; DS=1 starts a Fast
+# DDS Discovery Server on 127.0.0.1:DS_PORT (default 11911) for every run
+# and makes every process its client (--discovery-server, UDP only);
+# PROFILES=FILE gives every process that XML profiles file (--profiles);
+# JOIN_TIMEOUT_S (default 120) is the world's join timeout; LOG_DIR=DIR keeps
+# every run's logs there (they are deleted otherwise).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -29,14 +34,22 @@ MONITOR=${MONITOR:-1}
 DOMAIN_BASE=${DOMAIN_BASE:-100}
 DOMAIN_COUNT=${DOMAIN_COUNT:-4}
 RUN_TIMEOUT_S=${RUN_TIMEOUT_S:-900}
+JOIN_TIMEOUT_S=${JOIN_TIMEOUT_S:-120}
+LOG_DIR=${LOG_DIR:-}
 read -r -a WORLD_EXTRA <<< "${WORLD_ARGS:-}"
 read -r -a AGENT_EXTRA <<< "${AGENT_ARGS:-}"
+DS=${DS:-0}
+DS_PORT=${DS_PORT:-11911}
+COMMON=()
+[ "$DS" = 1 ] && COMMON+=(--discovery-server "127.0.0.1:$DS_PORT")
+[ -n "${PROFILES:-}" ] && COMMON+=(--profiles "$PROFILES")
 BIN=$BUILD/bin
 UAVSIM=${UAVSIM:-$BUILD/cli/uavsim}
 WORK=$(mktemp -d /tmp/uavsim_bench.XXXXXX)
 PIDS=()
 cleanup() {
   for p in "${PIDS[@]:-}"; do [ -n "$p" ] && kill -9 "$p" 2>/dev/null || true; done
+  if [ -n "$LOG_DIR" ] && [ -f "$WORK/log" ]; then mkdir -p "$LOG_DIR" && cp "$WORK/log" "$LOG_DIR/bench.log"; fi
   rm -rf "$WORK"
 }
 trap cleanup EXIT
@@ -86,18 +99,22 @@ for n in $NS; do
     PIDS=()
     mon=0
     rm -f "$WORK/world.log"
+    if [ "$DS" = 1 ]; then
+      fast-discovery-server -i 0 -l 127.0.0.1 -p "$DS_PORT" >>"$WORK/log" 2>&1 &
+      PIDS+=($!)
+    fi
     if [ "$MONITOR" = 1 ]; then
-      "$BIN/uavsim-monitor" --domain "$d" --out "$WORK/rec" --log-level warn 2>>"$WORK/log" &
+      "$BIN/uavsim-monitor" --domain "$d" "${COMMON[@]}" --out "$WORK/rec" --log-level warn 2>>"$WORK/log" &
       PIDS+=($!); mon=1
     fi
     agents=()
     t_launch=$(date +%H:%M:%S.%N)
     for i in $(seq "$n"); do
-      "$BIN/uavsim-agent" --domain "$d" --persist --log-level warn "${AGENT_EXTRA[@]}" 2>>"$WORK/log" &
+      "$BIN/uavsim-agent" --domain "$d" "${COMMON[@]}" --persist --log-level warn "${AGENT_EXTRA[@]}" 2>>"$WORK/log" &
       agents+=($!); PIDS+=($!)
     done
-    out=$(timeout "$RUN_TIMEOUT_S" "$BIN/uavsim-world" "$yaml" --domain "$d" --monitors "$mon" --keep-agents \
-            --log-level info --join-timeout-s 120 "${WORLD_EXTRA[@]}" 2>"$WORK/world.log") || true
+    out=$(timeout "$RUN_TIMEOUT_S" "$BIN/uavsim-world" "$yaml" --domain "$d" "${COMMON[@]}" --monitors "$mon" --keep-agents \
+            --log-level info --join-timeout-s "$JOIN_TIMEOUT_S" "${WORLD_EXTRA[@]}" 2>"$WORK/world.log") || true
     rate=$(sed -n 's/.*steps_per_s=\([0-9.]*\).*/\1/p' <<< "$out")
     if [ -z "$rate" ]; then
       echo "run failed or timed out after ${RUN_TIMEOUT_S} s (N=$n): $out" >&2

@@ -13,9 +13,20 @@
          itself to every other one each leaseAnnouncement (multicast: N^2
          receptions); 1 s (five per lease) halves that against 0.5 s, which
          mattered at 64-128 participants on 2 cores (docs/PERFORMANCE.md). -->
+    <!-- mutation_tries (all three participant profiles): Fast DDS 2.9 gives
+         every process participant id 0 and, when a well-known unicast port of
+         the domain is taken, tries the next one (+2) up to mutation_tries
+         times (default 100). The 101st participant of a domain on one host
+         (or network namespace) then opens no unicast port: it is announced
+         but nobody can answer it (a 128-agent start: the world, started
+         last, saw 0 of 128 agents). 400 covers 128 agents, the world, the
+         monitor and spares. Ports beyond the 120th participant lie in the
+         next domain's range, so a 128-participant run keeps domain+1 free
+         (tests/domains.cmake). -->
     <participant profile_name="uavsim.participant">
       <rtps>
         <builtin>
+          <mutation_tries>400</mutation_tries>
           <discovery_config>
             <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
             <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
@@ -51,6 +62,7 @@
         <userTransports><transport_id>uavsim.udpv4</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <mutation_tries>400</mutation_tries>
           <discovery_config>
             <discoveryProtocol>CLIENT</discoveryProtocol>
             <!-- Ping the servers every 0.2 s until matched (default 0.45 s). -->
@@ -67,6 +79,7 @@
         <userTransports><transport_id>uavsim.udpv4</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <mutation_tries>400</mutation_tries>
           <discovery_config>
             <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
             <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
