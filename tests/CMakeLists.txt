@@ -112,6 +112,11 @@ if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   # docs/PERFORMANCE.md. To run it, remove DISABLED here or use
   # NS=64 bench/dds_lockstep.sh.
   set_tests_properties(swarm_dds_hash_64 PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE DISABLED TRUE)
+  # 128 agent processes on one host, with a Discovery Server (ring_128, 240 steps).
+  add_test(NAME swarm_dds_hash_128_ds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash-ds
+    $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ${UAVSIM_DOMAIN_SWARM_128}
+    ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_128_ds 128)
+  set_tests_properties(swarm_dds_hash_128_ds PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
   add_test(NAME swarm_dds_kill_under_load COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh kill
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 105 ${CMAKE_CURRENT_BINARY_DIR}/swarm_kill 32 4)
   set_tests_properties(swarm_dds_kill_under_load PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)

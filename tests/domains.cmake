@@ -59,6 +59,9 @@ endfunction()
 # Reserved blocks for work in flight (engineers adding tests in parallel).
 uavsim_domains(RESERVED_CONSOLIDATE_B 100 103)
 uavsim_domains(RESERVED_SWARM 104 111)
+# tests/swarm/: 128 agents on one host with the Discovery Server (170); 171
+# stays unused: ports of participants 121+ of domain 170 are 171's well-known ones.
+uavsim_domains(SWARM_128 170 171)
 uavsim_domains(LIVE_WEBSOCKET 112)          # tests/web/
 uavsim_domains(LIVE_PAGE 113)               # tests/web/
 uavsim_domains(RESERVED_VISUAL 114 115)

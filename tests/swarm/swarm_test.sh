@@ -12,19 +12,27 @@
 #          lost" line and the deadline in force are printed (no timed
 #          assertion: under load the deadline is adaptive and bounded by
 #          --lost-deadline-max-s and the 5 s participant lease).
+#   hash-ds as hash, with a Fast DDS Discovery Server on 127.0.0.1 (port
+#          20000 + DOMAIN) and every process its client (--discovery-server,
+#          UDP only): the way 128 agent processes run on one host (the
+#          shared-memory transport and multicast discovery do not hold 130
+#          participants on 2 cores; docs/PERFORMANCE.md). N > 64 flies
+#          ring_128.
 # Every process is stopped by PID on exit, also on failure; every wait is
 # bounded; /dev/shm transport files of the test's domain are removed.
 # Usage: swarm_test.sh MODE BIN_DIR UAVSIM SOURCE_DIR DOMAIN OUT_DIR N [LOAD]
 set -u
 mode=$1 bin=$2 uavsim=$3 src=$4 domain=$5 out=$6 n=$7 load=${8:-0}
+discovery=()
 log() { echo "swarm_test[$mode]: $*"; }
 pids=()
 burners=()
+servers=()
 cleanup() {
   local rc=$? p
   trap - EXIT INT TERM HUP
-  for p in "${burners[@]}" "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
-  for p in "${burners[@]}" "${pids[@]}"; do wait "$p" 2>/dev/null; done
+  for p in "${burners[@]}" "${pids[@]}" "${servers[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  for p in "${burners[@]}" "${pids[@]}" "${servers[@]}"; do wait "$p" 2>/dev/null; done
   # Transport files of this domain (ports 7400 + 250 * domain ...) that our killed processes left.
   local lo=$((7400 + 250 * domain)) hi=$((7400 + 250 * domain + 249)) f port
   for f in $(ls /dev/shm 2>/dev/null | grep -E '^(sem\.)?fastrtps_port[0-9]+' || true); do
@@ -54,11 +62,24 @@ python3 "$src/scripts/make_scenarios.py" --swarm "$out" || { log "FAILED: make_s
 scenario=$out/ring_64.yaml
 [ "$n" -le 64 ] || scenario=$out/ring_128.yaml
 
-"$bin/uavsim-monitor" --domain "$domain" --record "$out/run.db" --log-level info 2>"$out/monitor.log" &
+if [ "$mode" = hash-ds ]; then
+  ds_bin=$(command -v fast-discovery-server || true)
+  if [ -z "$ds_bin" ]; then
+    log "FAILED: fast-discovery-server (Debian fastdds-tools) not found"
+    exit 1
+  fi
+  ds_port=$((20000 + domain))
+  "$ds_bin" -i 0 -l 127.0.0.1 -p "$ds_port" >"$out/server.log" 2>&1 &
+  servers+=($!)  # stopped by PID on exit, never waited for
+  discovery=(--discovery-server "127.0.0.1:$ds_port")
+  mode=hash
+fi
+
+"$bin/uavsim-monitor" --domain "$domain" "${discovery[@]}" --record "$out/run.db" --log-level info 2>"$out/monitor.log" &
 pids+=($!)
 agents=()
 for i in $(seq "$n"); do
-  "$bin/uavsim-agent" --domain "$domain" --log-level info 2>"$out/agent$i.log" &
+  "$bin/uavsim-agent" --domain "$domain" "${discovery[@]}" --log-level info 2>"$out/agent$i.log" &
   pids+=($!)
   agents+=($!)
 done
@@ -66,8 +87,8 @@ done
 if [ "$mode" = hash ]; then
   reference=$("$uavsim" run --in-process "$scenario" --seed 1) || { log "FAILED: in-process run"; exit 1; }
   expected=$(echo "$reference" | sed -n 's/^state hash:\{0,1\} \([0-9a-f]*\)$/\1/p')
-  "$bin/uavsim-world" "$scenario" --domain "$domain" --agents "$n" --seed 1 --monitors 1 --join-timeout-s 120 \
-    --log-level info >"$out/world.out" 2>"$out/world.log" &
+  "$bin/uavsim-world" "$scenario" --domain "$domain" "${discovery[@]}" --agents "$n" --seed 1 --monitors 1 \
+    --join-timeout-s 120 --log-level info >"$out/world.out" 2>"$out/world.log" &
   world=$!
   pids+=($world)
   wait_bounded "$world" 600
