@@ -72,6 +72,7 @@ uavsim_domains(RESERVED_INTEROP 118 119)
 uavsim_domains(MULTIHOST_NETNS_S3 120 122)       # Discovery Server, initial peers, control
 uavsim_domains(MULTIHOST_RUN_FORWARDING 123 124) # --peers, --discovery-server
 uavsim_domains(MULTIHOST_NETNS_RING8 125 127)
+uavsim_domains(MULTIHOST_NETNS_RING128 172 174)  # Discovery Server only (172)
 # tests/integration/rogue_test.cpp, loss_test.cpp
 uavsim_domains(ROGUE_S2 130)
 uavsim_domains(ROGUE_S2_P2P 131)

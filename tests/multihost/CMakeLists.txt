@@ -24,6 +24,16 @@ if(UAVSIM_BUILD_DDS AND TARGET uavsim)
       $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ring_8 ${UAVSIM_DOMAIN_MULTIHOST_NETNS_RING8}
       ${CMAKE_CURRENT_BINARY_DIR}/netns_ring8)
   set_tests_properties(multihost_netns_ring8 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "integration;multihost")
+  # 128 agent processes (ring_128, 240 steps; 43, 43, 42 per host namespace)
+  # with the Discovery Server only (initial peers reach 32 participants per
+  # host; the control is ring8's).
+  add_test(NAME multihost_netns_ring128
+    COMMAND ${CMAKE_COMMAND} -E env MODES=ds JOIN_TIMEOUT_S=120 RUN_TIMEOUT_S=600
+      bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE_DIR:uavsim-world>
+      $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ring_128 ${UAVSIM_DOMAIN_MULTIHOST_NETNS_RING128}
+      ${CMAKE_CURRENT_BINARY_DIR}/netns_ring128)
+  set_tests_properties(multihost_netns_ring128 PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+    LABELS "integration;multihost;swarm")
 endif()
 
 # docker/compose.yaml and docker/Dockerfile, without a container engine:

@@ -27,9 +27,18 @@
 #   SCENARIO_NAME: config/scenarios/NAME.yaml, checked with config/checks/NAME.yaml
 #   if that exists (else with a checks file holding the in-process hash); its
 #   agents are spread round-robin over h1..h3
+#   ring_64 and ring_128 (not in config/scenarios) are generated into OUT_DIR
+#   by scripts/make_scenarios.py --swarm
 #   domains FIRST_DOMAIN (discovery server), +1 (initial peers), +2 (control)
+# Environment: MODES (default "control ds peers") the runs to make, in that
+# order; JOIN_TIMEOUT_S (default 30) the world's join timeout and
+# RUN_TIMEOUT_S (default 60) the bound on one run's world (a 128-agent run
+# takes longer).
 set -u
 bin=$1 uavsim=$2 src=$3 name=$4 domain0=$5 out=$6
+modes=${MODES:-control ds peers}
+join_timeout_s=${JOIN_TIMEOUT_S:-30}
+run_timeout_s=${RUN_TIMEOUT_S:-60}
 scenario=$src/config/scenarios/$name.yaml
 checks=$src/config/checks/$name.yaml
 ds_profile=$src/config/dds/uavsim_discovery_server.xml
@@ -207,6 +216,14 @@ all_addrs="$net.0.2,$net.1.2,$net.2.2,$net.3.2"
 
 # --- the reference ------------------------------------------------------
 mkdir -p "$out"
+if [ ! -f "$scenario" ] && { [ "$name" = ring_64 ] || [ "$name" = ring_128 ]; }; then
+  mkdir -p "$out/scenarios"
+  python3 "$src/scripts/make_scenarios.py" --swarm "$out/scenarios" >/dev/null || {
+    log "FAILED: make_scenarios.py --swarm"
+    exit 1
+  }
+  scenario=$out/scenarios/$name.yaml
+fi
 reference=$("$uavsim" run --in-process "$scenario" --seed 1)
 expected=$(echo "$reference" | sed -n 's/^state hash: \([0-9a-f]*\)$/\1/p')
 agents=$(echo "$reference" | sed -n 's/^scenario .*, \([0-9]*\) agents$/\1/p')
@@ -223,7 +240,12 @@ if [ -f "$checks" ]; then
   fi
 else
   checks=$out/checks_$name.yaml
-  printf 'state_hash: "%s"\nno_collision: true\n' "$expected" >"$checks"
+  # no_collision only where the in-process run has none (ring_128 has one).
+  if echo "$reference" | grep -qx 'collisions: 0'; then
+    printf 'state_hash: "%s"\nno_collision: true\n' "$expected" >"$checks"
+  else
+    printf 'state_hash: "%s"\n' "$expected" >"$checks"
+  fi
   log "$agents agents; in-process state hash '$expected' (no golden checks file: checking the record against it)"
 fi
 
@@ -252,7 +274,7 @@ run() {
     >"$dir/world.out" 2>"$dir/world.log" &
   pids+=($!)
   local world_pid=$!
-  wait_bounded "$world_pid" 60
+  wait_bounded "$world_pid" "$run_timeout_s"
   world_rc=$waited_rc
   hash=$(sed -n 's/^outcome .*state_hash=\([0-9a-f]*\).*/\1/p' "$dir/world.out")
   if [ "$world_rc" != 0 ]; then
@@ -318,8 +340,11 @@ check_run() {
     "$(sed -n 's/.* wall (\([0-9.]*\) steps\/s).*/\1/p' "$out/$name/world.log") steps/s"
 }
 
+has_mode() { case " $modes " in *" $1 "*) return 0 ;; esac; return 1; }
+t0=$(date +%s.%N) t1=$t0 t2=$t0 t3=$t0 t4=$t0
+
 # 0. Control: default discovery (multicast) must not cross the router.
-t0=$(date +%s.%N)
+if has_mode control; then
 run control $((domain0 + 2)) 5
 if [ "$world_rc" != 4 ]; then
   log "FAILED: control run without multi-host discovery: world exit $world_rc (want 4: agents cannot join" \
@@ -329,25 +354,30 @@ if [ "$world_rc" != 4 ]; then
 else
   log "PASSED: control: without multi-host discovery the agents cannot join (world exit 4)"
 fi
+fi
 
 # 1. Discovery Server in h0, UDP only, listening on every address of h0 (as
 #    in docker/compose.yaml); the clients are given h0's address.
+if has_mode ds; then
 ip netns exec "$world_host" "$ds_bin" -i 0 -p "$ds_port" \
   -x "$ds_profile" >"$out/discovery_server.log" 2>&1 &
 ds_pid=$!
 pids+=($ds_pid)
 t1=$(date +%s.%N)
-run discovery_server "$domain0" 30 --discovery-server "$world_addr:$ds_port"
+run discovery_server "$domain0" "$join_timeout_s" --discovery-server "$world_addr:$ds_port"
 t2=$(date +%s.%N)
 check_run discovery_server "$domain0"
 kill -TERM "$ds_pid" 2>/dev/null
 wait_bounded "$ds_pid" 5
+fi
 
 # 2. Initial peers: every host's address.
+if has_mode peers; then
 t3=$(date +%s.%N)
-run initial_peers $((domain0 + 1)) 30 --peers "$all_addrs"
+run initial_peers $((domain0 + 1)) "$join_timeout_s" --peers "$all_addrs"
 t4=$(date +%s.%N)
 check_run initial_peers $((domain0 + 1))
+fi
 
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 log "wall time: control $(elapsed "$t0" "$t1") s, discovery server run $(elapsed "$t1" "$t2") s," \
