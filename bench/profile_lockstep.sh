@@ -12,7 +12,9 @@
 # Output in OUT_DIR: stat_*.txt, world.data/agent.data, report_*.txt, summary.txt.
 #
 # Usage: bench/profile_lockstep.sh N STEPS OUT_DIR [BUILD_DIR]
-# Environment: DOMAIN (default 100), WORLD_ARGS / AGENT_ARGS extra arguments.
+# Environment: DOMAIN (default 100), WORLD_ARGS / AGENT_ARGS extra arguments;
+# DS=1 runs a Discovery Server on 127.0.0.1:DS_PORT (default 11912) and makes
+# every process its client (as bench/dds_lockstep.sh).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 N=$1; STEPS=$2; OUT=$3; BUILD=${4:-$ROOT/build}
@@ -22,6 +24,12 @@ read -r -a WORLD_EXTRA <<< "${WORLD_ARGS:-}"
 read -r -a AGENT_EXTRA <<< "${AGENT_ARGS:-}"
 mkdir -p "$OUT"
 PIDS=()
+COMMON=()
+if [ "${DS:-0}" = 1 ]; then
+  fast-discovery-server -i 0 -l 127.0.0.1 -p "${DS_PORT:-11912}" >"$OUT/server.log" 2>&1 &
+  PIDS+=($!)
+  COMMON=(--discovery-server "127.0.0.1:${DS_PORT:-11912}")
+fi
 cleanup() { for p in "${PIDS[@]:-}"; do [ -n "$p" ] && kill -9 "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT
 
@@ -38,14 +46,14 @@ awk -v n="$N" -v steps="$STEPS" 'BEGIN {
   }
 }' > "$OUT/ring.yaml"
 
-"$BIN/uavsim-monitor" --domain "$DOMAIN" --out "$OUT/rec" --log-level warn 2>>"$OUT/log" &
+"$BIN/uavsim-monitor" --domain "$DOMAIN" "${COMMON[@]}" --out "$OUT/rec" --log-level warn 2>>"$OUT/log" &
 MON=$!; PIDS+=($MON)
 AGENTS=()
 for i in $(seq "$N"); do
-  "$BIN/uavsim-agent" --domain "$DOMAIN" --log-level warn "${AGENT_EXTRA[@]}" 2>>"$OUT/log" &
+  "$BIN/uavsim-agent" --domain "$DOMAIN" "${COMMON[@]}" --log-level warn "${AGENT_EXTRA[@]}" 2>>"$OUT/log" &
   AGENTS+=($!); PIDS+=($!)
 done
-"$BIN/uavsim-world" "$OUT/ring.yaml" --domain "$DOMAIN" --monitors 1 --log-level info --join-timeout-s 120 \
+"$BIN/uavsim-world" "$OUT/ring.yaml" --domain "$DOMAIN" "${COMMON[@]}" --monitors 1 --log-level info --join-timeout-s 120 \
   "${WORLD_EXTRA[@]}" > "$OUT/world.out" 2>"$OUT/world.log" &
 WORLD=$!; PIDS+=($WORLD)
 # Profile the run only: start once the world logs that the run started.

@@ -102,8 +102,8 @@ endif()
 add_subdirectory(multihost)
 add_subdirectory(docker)
 
-# Swarm scale (issue 11): real processes at 64 agents and a kill under load
-# (domains 104, 105; tests/swarm/swarm_test.sh).
+# Swarm scale (issue 11): real processes at 64 and 128 agents and a kill under
+# load (domains 104, 105, 107 of RESERVED_SWARM, SWARM_128; tests/swarm/swarm_test.sh).
 if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   add_test(NAME swarm_dds_hash_64 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 104 ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_64 64)
@@ -112,6 +112,10 @@ if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   # docs/PERFORMANCE.md. To run it, remove DISABLED here or use
   # NS=64 bench/dds_lockstep.sh.
   set_tests_properties(swarm_dds_hash_64 PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE DISABLED TRUE)
+  # The same 64 agents with a Discovery Server on the host (domain 107).
+  add_test(NAME swarm_dds_hash_64_ds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash-ds
+    $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 107 ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_64_ds 64)
+  set_tests_properties(swarm_dds_hash_64_ds PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
   # 128 agent processes on one host, with a Discovery Server (ring_128, 240 steps).
   add_test(NAME swarm_dds_hash_128_ds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash-ds
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ${UAVSIM_DOMAIN_SWARM_128}

@@ -34,10 +34,13 @@ cleanup() {
   for p in "${burners[@]}" "${pids[@]}" "${servers[@]}"; do kill -KILL "$p" 2>/dev/null; done
   for p in "${burners[@]}" "${pids[@]}" "${servers[@]}"; do wait "$p" 2>/dev/null; done
   # Transport files of this domain (ports 7400 + 250 * domain ...) that our killed processes left.
-  local lo=$((7400 + 250 * domain)) hi=$((7400 + 250 * domain + 249)) f port
-  for f in $(ls /dev/shm 2>/dev/null | grep -E '^(sem\.)?fastrtps_port[0-9]+' || true); do
-    port=$(echo "$f" | sed -n 's/^\(sem\.\)\{0,1\}fastrtps_port\([0-9]*\).*/\2/p')
-    [ -n "$port" ] && [ "$port" -ge "$lo" ] && [ "$port" -le "$hi" ] && rm -f "/dev/shm/$f"
+  # One awk over the listing (a sed per file took minutes with a thousand files left in /dev/shm).
+  local lo=$((7400 + 250 * domain)) hi=$((7400 + 250 * domain + 249)) f
+  for f in $(ls /dev/shm 2>/dev/null | awk -v lo="$lo" -v hi="$hi" '
+      match($0, /^(sem\.)?fastrtps_port[0-9]+/) {
+        p = substr($0, 1, RLENGTH); sub(/^(sem\.)?fastrtps_port/, "", p)
+        if (p + 0 >= lo && p + 0 <= hi) print }'); do
+    rm -f "/dev/shm/$f"
   done
   exit "$rc"
 }
