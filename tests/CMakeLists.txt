@@ -107,11 +107,9 @@ add_subdirectory(docker)
 if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   add_test(NAME swarm_dds_hash_64 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 104 ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_64 64)
-  # DISABLED: one of the 64 agents' joins is intermittently never seen by the
-  # world on this 2-core machine (join-failed agents=63/64, also when quiet); see
-  # docs/PERFORMANCE.md. To run it, remove DISABLED here or use
-  # NS=64 bench/dds_lockstep.sh.
-  set_tests_properties(swarm_dds_hash_64 PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE DISABLED TRUE)
+  # Re-enabled with the start handshake by identity (main): 64-agent starts
+  # had lost one join (63/64) intermittently before it.
+  set_tests_properties(swarm_dds_hash_64 PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
   # The same 64 agents with a Discovery Server on the host (domain 107).
   add_test(NAME swarm_dds_hash_64_ds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash-ds
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 107 ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_64_ds 64)
