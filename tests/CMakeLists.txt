@@ -103,16 +103,23 @@ endif()
 add_subdirectory(multihost)
 add_subdirectory(docker)
 
-# Swarm scale (issue 11): real processes at 64 agents and a kill under load
-# (domains 104, 105; tests/swarm/swarm_test.sh).
+# Swarm scale (issue 11): real processes at 64 and 128 agents and a kill under
+# load (domains 104, 105, 107 of RESERVED_SWARM, SWARM_128; tests/swarm/swarm_test.sh).
 if(UAVSIM_BUILD_DDS AND TARGET uavsim)
   add_test(NAME swarm_dds_hash_64 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 104 ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_64 64)
-  # DISABLED: one of the 64 agents' joins is intermittently never seen by the
-  # world on this 2-core machine (join-failed agents=63/64, also when quiet); see
-  # docs/PERFORMANCE.md. To run it, remove DISABLED here or use
-  # NS=64 bench/dds_lockstep.sh.
-  set_tests_properties(swarm_dds_hash_64 PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE DISABLED TRUE)
+  # Re-enabled with the start handshake by identity (main): 64-agent starts
+  # had lost one join (63/64) intermittently before it.
+  set_tests_properties(swarm_dds_hash_64 PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
+  # The same 64 agents with a Discovery Server on the host (domain 107).
+  add_test(NAME swarm_dds_hash_64_ds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash-ds
+    $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 107 ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_64_ds 64)
+  set_tests_properties(swarm_dds_hash_64_ds PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
+  # 128 agent processes on one host, with a Discovery Server (ring_128, 240 steps).
+  add_test(NAME swarm_dds_hash_128_ds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh hash-ds
+    $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ${UAVSIM_DOMAIN_SWARM_128}
+    ${CMAKE_CURRENT_BINARY_DIR}/swarm_hash_128_ds 128)
+  set_tests_properties(swarm_dds_hash_128_ds PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
   add_test(NAME swarm_dds_kill_under_load COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swarm/swarm_test.sh kill
     $<TARGET_FILE_DIR:uavsim-world> $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} 105 ${CMAKE_CURRENT_BINARY_DIR}/swarm_kill 32 4)
   set_tests_properties(swarm_dds_kill_under_load PROPERTIES TIMEOUT 900 LABELS "integration;swarm" RUN_SERIAL TRUE)
