@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <poll.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include "cli/child_process.hpp"
@@ -69,10 +71,44 @@ std::string Fixed(double v) {
   return s.str();
 }
 
+// An executable named `name` on PATH, or "".
+std::string OnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    if (dir.empty()) continue;
+    const std::string candidate = dir + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
+}
+
+// A UDP port on 127.0.0.1 that is free now (the kernel's choice), or 0.
+int FreeUdpPort() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return 0;
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof addr;
+  int port = 0;
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0) {
+    port = ntohs(addr.sin_port);
+  }
+  ::close(fd);
+  return port;
+}
+
 }  // namespace
 
 void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
   dds::AddSharedNodeOptions(run_cmd, args.node);
+  run_cmd
+      .add_option("--local-discovery-server-from", args.local_discovery_server_from,
+                  "From this many agent processes on, start a Fast DDS Discovery Server on 127.0.0.1 and discover "
+                  "through it (unless --peers, --discovery-server, --secure or --loss-percent is given); 0: never")
+      ->capture_default_str();
   run_cmd.add_option("--seed", args.seed, "Run seed (default: the scenario's seed)")
       ->check(CLI::NonNegativeNumber);  // CLI11 would wrap -3 to 2^64 - 3
   run_cmd
@@ -130,11 +166,40 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
 
   SignalGuard signals;
   ShmCleaner shm(domain);
-  std::fprintf(stderr, "uavsim: %s, seed %llu, %u agent processes on DDS domain %d (%s)\n", scenario.name.c_str(),
-               static_cast<unsigned long long>(seed), n, domain, args.realtime ? "real time" : "fast");
+
+  // A large run on this host discovers through a Discovery Server of its own.
+  dds::NodeOptions node = args.node;
+  std::unique_ptr<ChildProcess> discovery_server;
+  std::string discovery_note;
+  if (args.local_discovery_server_from > 0 && n >= args.local_discovery_server_from && node.peers.empty() &&
+      node.discovery_server.empty() && node.secure_dir.empty() && node.loss_percent == 0) {
+    const std::string exe = OnPath("fast-discovery-server");
+    const int port = FreeUdpPort();
+    if (exe.empty() || port == 0) {
+      std::fprintf(stderr,
+                   "uavsim: warning: %u agent processes, but %s: discovering by multicast (slower; may fail "
+                   "near 128 processes)\n",
+                   n, exe.empty() ? "fast-discovery-server (Debian fastdds-tools) is not on PATH" : "no free UDP port");
+    } else {
+      discovery_server = std::make_unique<ChildProcess>(
+          "discovery-server", exe, std::vector<std::string>{"-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
+          false, "/dev/null");
+      if (discovery_server->WaitFor(0.3)) {  // exited at once (e.g. the port was taken meanwhile)
+        std::fprintf(stderr, "uavsim: warning: the Discovery Server exited (code %d): discovering by multicast\n",
+                     discovery_server->exit_code().value_or(-1));
+        discovery_server.reset();
+      } else {
+        node.discovery_server = "127.0.0.1:" + std::to_string(port);
+        discovery_note = ", Discovery Server on " + node.discovery_server;
+      }
+    }
+  }
+  std::fprintf(stderr, "uavsim: %s, seed %llu, %u agent processes on DDS domain %d (%s%s)\n", scenario.name.c_str(),
+               static_cast<unsigned long long>(seed), n, domain, args.realtime ? "real time" : "fast",
+               discovery_note.c_str());
 
   std::vector<std::unique_ptr<ChildProcess>> children;
-  const std::vector<std::string> node_args = dds::ForwardedNodeArgs(args.node);
+  const std::vector<std::string> node_args = dds::ForwardedNodeArgs(node);
   const auto with_node_args = [&node_args](std::vector<std::string> a) {
     a.insert(a.end(), node_args.begin(), node_args.end());
     return a;
@@ -252,6 +317,11 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
   }
   std::vector<pid_t> pids;
   for (auto& c : children) pids.push_back(c->pid());
+  if (discovery_server) {
+    // Last: every client has left.
+    discovery_server->Stop(args.grace_s);
+    pids.push_back(discovery_server->pid());
+  }
   const auto removed = shm.Clean(pids);
   if (!removed.empty()) std::fprintf(stderr, "uavsim: removed %zu stale /dev/shm files\n", removed.size());
   return rc;

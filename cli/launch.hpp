@@ -41,6 +41,12 @@ struct RunDistributedArgs {
   double lost_deadline_s = 1.5;         // --lost-deadline-s (the floor of the world's adaptive deadline)
   double grace_s = 3.0;                 // SIGTERM -> SIGKILL grace period
   dds::NodeOptions node;                // --profiles, ...: forwarded to every child
+  // --local-discovery-server-from N: from N agent processes on, a run given
+  // neither --peers nor --discovery-server (nor --secure, nor a loss test)
+  // starts a Fast DDS Discovery Server on 127.0.0.1 and discovers through it
+  // (UDP only): multicast discovery with shared memory fails at 128 agents
+  // and is slower from 32 (docs/PERFORMANCE.md). 0: never.
+  std::uint32_t local_discovery_server_from = 32;
   // Monte Carlo (uavsim montecarlo): the same processes serve `runs` runs,
   // seeds seed, seed+1, ..., perturbed if `perturb`.
   std::uint32_t runs = 1;

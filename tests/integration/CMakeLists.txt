@@ -17,7 +17,7 @@ target_compile_definitions(integration_tests PRIVATE
 add_dependencies(integration_tests uavsim-world uavsim-agent uavsim-monitor)
 uavsim_domain_definitions(integration_tests DETERMINISM_S1 DETERMINISM_S2 DETERMINISM_S3 DETERMINISM_MONTECARLO
   FAULT_AGENT_KILLED FAULT_WORLD_KILLED FAULT_BAD_SCENARIO FAULT_JOIN_TIMEOUT ROGUE_S2 ROGUE_S2_P2P ROGUE_S3
-  LOSS_S1_1 LOSS_S1_5 LOSS_S2_1 LOSS_S2_5 LOSS_S3_1 LOSS_S3_5 CLI_RUN_HASH CLI_RUN_SIGTERM CLI_RUN_AGENT_KILLED)
+  LOSS_S1_1 LOSS_S1_5 LOSS_S2_1 LOSS_S2_5 LOSS_S3_1 LOSS_S3_5 CLI_RUN_HASH CLI_RUN_SIGTERM CLI_RUN_AGENT_KILLED CLI_RUN_LOCAL_DS)
 
 # The rogue participant of rogue_test.cpp.
 add_executable(rogue_publisher rogue_publisher.cpp)

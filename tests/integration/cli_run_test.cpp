@@ -94,6 +94,34 @@ TEST(CliRun, DistributedRunPrintsTheInProcessHash) {
   EXPECT_TRUE(NewPortFilesOf(kDomain, before).empty()) << Joined(NewPortFilesOf(kDomain, before));
 }
 
+// From --local-discovery-server-from agents on, the launcher starts a
+// Discovery Server of its own on 127.0.0.1, every child discovers through
+// it, the hash is the in-process one and the server is gone afterwards.
+TEST(CliRun, LargeRunDiscoversThroughADiscoveryServerOfItsOwn) {
+  constexpr int kDomain = UAVSIM_DOMAIN_CLI_RUN_LOCAL_DS;
+  const core::Scenario s = loader::LoadScenarioFile(Scenario("s3_concentric"));
+  core::RunOptions options;
+  options.keep_states = false;
+  const auto reference = core::RunInProcess(s, s.default_seed, options);
+  Launcher run("cli_run_local_ds",
+               {Scenario("s3_concentric"), "--domain", std::to_string(kDomain), "--local-discovery-server-from", "3"});
+  ASSERT_TRUE(run.proc->WaitFor(60.0));
+  EXPECT_EQ(run.proc->exit_code(), 0) << run.err();
+  EXPECT_NE(run.err().find("3 agent processes on DDS domain " + std::to_string(kDomain) +
+                           " (fast, Discovery Server on 127.0.0.1:"),
+            std::string::npos)
+      << run.err();
+  EXPECT_NE(run.out().find("state hash: " + Hex(reference.outcome.state_hash)), std::string::npos) << run.out();
+  EXPECT_TRUE(ProcessesOnDomain(kDomain).empty());
+  // Below the threshold: multicast discovery, as before.
+  Launcher small("cli_run_local_ds_below", {Scenario("s3_concentric"), "--domain", std::to_string(kDomain),
+                                            "--local-discovery-server-from", "4"});
+  ASSERT_TRUE(small.proc->WaitFor(60.0));
+  EXPECT_EQ(small.proc->exit_code(), 0) << small.err();
+  EXPECT_EQ(small.err().find("Discovery Server"), std::string::npos) << small.err();
+  EXPECT_NE(small.out().find("state hash: " + Hex(reference.outcome.state_hash)), std::string::npos) << small.out();
+}
+
 // The in-process run prints the same summary lines, the same state hash.
 TEST(CliRun, InProcessRunPrintsTheSameSummaryLines) {
   const core::Scenario s = loader::LoadScenarioFile(Scenario("s2_head_on"));
