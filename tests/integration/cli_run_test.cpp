@@ -79,17 +79,22 @@ struct Launcher {
   std::string err() const { return ReadFile(dir + "/stderr"); }
 };
 
-TEST(CliRun, DistributedRunPrintsTheInProcessHash) {
-  constexpr int kDomain = UAVSIM_DOMAIN_CLI_RUN_HASH;
-  const core::Scenario s = loader::LoadScenarioFile(Scenario("s2_head_on"));
+// The "state hash: X" line of the in-process run of `name` (default seed).
+std::string InProcessHashLine(const std::string& name) {
+  const core::Scenario s = loader::LoadScenarioFile(Scenario(name));
   core::RunOptions options;
   options.keep_states = false;
-  const auto reference = core::RunInProcess(s, s.default_seed, options);
+  return "state hash: " + Hex(core::RunInProcess(s, s.default_seed, options).outcome.state_hash);
+}
+
+TEST(CliRun, DistributedRunPrintsTheInProcessHash) {
+  constexpr int kDomain = UAVSIM_DOMAIN_CLI_RUN_HASH;
+  const std::string hash_line = InProcessHashLine("s2_head_on");
   const std::set<std::string> before = ShmSnapshot();
   Launcher run("cli_run_hash", {Scenario("s2_head_on"), "--domain", std::to_string(kDomain)});
   ASSERT_TRUE(run.proc->WaitFor(60.0));
   EXPECT_EQ(run.proc->exit_code(), 0) << run.err();
-  EXPECT_NE(run.out().find("state hash: " + Hex(reference.outcome.state_hash)), std::string::npos) << run.out();
+  EXPECT_NE(run.out().find(hash_line), std::string::npos) << run.out();
   EXPECT_TRUE(ProcessesOnDomain(kDomain).empty());
   EXPECT_TRUE(NewPortFilesOf(kDomain, before).empty()) << Joined(NewPortFilesOf(kDomain, before));
 }
@@ -99,10 +104,7 @@ TEST(CliRun, DistributedRunPrintsTheInProcessHash) {
 // it, the hash is the in-process one and the server is gone afterwards.
 TEST(CliRun, LargeRunDiscoversThroughADiscoveryServerOfItsOwn) {
   constexpr int kDomain = UAVSIM_DOMAIN_CLI_RUN_LOCAL_DS;
-  const core::Scenario s = loader::LoadScenarioFile(Scenario("s3_concentric"));
-  core::RunOptions options;
-  options.keep_states = false;
-  const auto reference = core::RunInProcess(s, s.default_seed, options);
+  const std::string hash_line = InProcessHashLine("s3_concentric");
   Launcher run("cli_run_local_ds",
                {Scenario("s3_concentric"), "--domain", std::to_string(kDomain), "--local-discovery-server-from", "3"});
   ASSERT_TRUE(run.proc->WaitFor(60.0));
@@ -111,7 +113,7 @@ TEST(CliRun, LargeRunDiscoversThroughADiscoveryServerOfItsOwn) {
                            " (fast, Discovery Server on 127.0.0.1:"),
             std::string::npos)
       << run.err();
-  EXPECT_NE(run.out().find("state hash: " + Hex(reference.outcome.state_hash)), std::string::npos) << run.out();
+  EXPECT_NE(run.out().find(hash_line), std::string::npos) << run.out();
   EXPECT_TRUE(ProcessesOnDomain(kDomain).empty());
   // Below the threshold: multicast discovery, as before.
   Launcher small("cli_run_local_ds_below", {Scenario("s3_concentric"), "--domain", std::to_string(kDomain),
@@ -119,7 +121,7 @@ TEST(CliRun, LargeRunDiscoversThroughADiscoveryServerOfItsOwn) {
   ASSERT_TRUE(small.proc->WaitFor(60.0));
   EXPECT_EQ(small.proc->exit_code(), 0) << small.err();
   EXPECT_EQ(small.err().find("Discovery Server"), std::string::npos) << small.err();
-  EXPECT_NE(small.out().find("state hash: " + Hex(reference.outcome.state_hash)), std::string::npos) << small.out();
+  EXPECT_NE(small.out().find(hash_line), std::string::npos) << small.out();
 }
 
 // The in-process run prints the same summary lines, the same state hash.
