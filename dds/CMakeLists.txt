@@ -12,7 +12,6 @@ add_library(uavsim_dds STATIC
   profiles.cpp
   qos_log.cpp
   participant.cpp
-  participant_id.cpp
   discovery.cpp
   security.cpp
   lossy_transport.cpp

@@ -6,7 +6,6 @@
 #include "dds/discovery.hpp"
 #include "dds/guid.hpp"
 #include "dds/lossy_transport.hpp"
-#include "dds/participant_id.hpp"
 #include "dds/profiles.hpp"
 #include "dds/qos_log.hpp"
 #include "dds/security.hpp"
@@ -39,14 +38,6 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
               options.loss_percent);
   }
   const SecurityFiles security = ApplySecurity(options, name, qos);
-  if (qos.wire_protocol().participant_id < 0) {
-    // Never start on the ports of a participant that died here without
-    // cleaning up (dds/participant_id.hpp). Ids up to 119 keep the ports
-    // inside the domain's block of 250.
-    const auto& port = qos.wire_protocol().port;
-    const PortRule rule{port.portBase, port.domainIDGain, port.participantIDGain, port.offsetd1, port.offsetd3};
-    qos.wire_protocol().participant_id = PickParticipantId(rule, domain_id, 119, PortFreeOnThisHost);
-  }
   participant_ = CheckCreated(
       factory->create_participant(domain_id, qos),
       "create_participant(domain " + std::to_string(domain_id) +

@@ -33,9 +33,9 @@ if [ "$mode" = db ]; then
 else
   sink="--out $work/out"
 fi
-start_monitor() {
+start_monitor() {  # extra options
   # shellcheck disable=SC2086
-  "$bin/uavsim-monitor" --domain "$domain" $sink --log-level info 2>>"$work/monitor.log" &
+  "$bin/uavsim-monitor" --domain "$domain" $sink --log-level info "$@" 2>>"$work/monitor.log" &
   monitor=$!
   pids="$pids $monitor"
 }
@@ -62,7 +62,13 @@ sleep 3
 kill -KILL "$monitor"
 echo "killed uavsim-monitor (pid $monitor)"
 sleep 0.5
-start_monitor
+# The new monitor discovers by unicast over UDP (--peers 127.0.0.1), not
+# over shared memory: Fast DDS 2.9 gives a process started after a SIGKILL
+# the dead one's ports, and the processes that knew the dead one keep its
+# shared-memory port cached, so what they send there never reaches the new
+# one (seen 1 in 5 beside other tests: the restarted monitor never heard of
+# the world). docs/RELIABILITY.md says so for users.
+start_monitor --peers 127.0.0.1
 echo "restarted uavsim-monitor (pid $monitor)"
 i=0
 while kill -0 "$world" 2>/dev/null; do
