@@ -71,6 +71,7 @@ wait_pid() {
 run_uavsim() {
   local name=$1
   shift
+  hash=""
   "$uavsim" run "$scenario" --seed 1 --out "$work/out-$name" "$@" >"$work/$name.out" 2>"$work/$name.err" &
   local pid=$!
   pids+=("$pid")
