@@ -59,6 +59,9 @@ endfunction()
 # Reserved blocks for work in flight (engineers adding tests in parallel).
 uavsim_domains(RESERVED_CONSOLIDATE_B 100 103)
 uavsim_domains(RESERVED_SWARM 104 111)
+# tests/swarm/: 128 agents on one host with the Discovery Server (170); 171
+# stays unused: ports of participants 121+ of domain 170 are 171's well-known ones.
+uavsim_domains(SWARM_128 170 171)
 uavsim_domains(LIVE_WEBSOCKET 112)          # tests/web/
 uavsim_domains(LIVE_PAGE 113)               # tests/web/
 uavsim_domains(RESERVED_VISUAL 114 115)
@@ -69,6 +72,7 @@ uavsim_domains(RESERVED_INTEROP 118 119)
 uavsim_domains(MULTIHOST_NETNS_S3 120 122)       # Discovery Server, initial peers, control
 uavsim_domains(MULTIHOST_RUN_FORWARDING 123 124) # --peers, --discovery-server
 uavsim_domains(MULTIHOST_NETNS_RING8 125 127)
+uavsim_domains(MULTIHOST_NETNS_RING128 172 174)  # Discovery Server only (172)
 # tests/integration/rogue_test.cpp, loss_test.cpp
 uavsim_domains(ROGUE_S2 130)
 uavsim_domains(ROGUE_S2_P2P 131)
@@ -100,3 +104,4 @@ uavsim_domains(CLI_RUN_AGENT_KILLED 210)
 uavsim_domains(DETERMINISM_MONTECARLO 211)
 # tests/badinput/ (no node gets as far as DDS; a domain of its own anyway)
 uavsim_domains(BADINPUT 212)
+uavsim_domains(CLI_RUN_LOCAL_DS 213)
