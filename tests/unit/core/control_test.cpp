@@ -9,7 +9,8 @@ namespace uavsim::core {
 namespace {
 
 TEST(PdCommand, Eq17WithTableISaturation) {
-  ControlConfig c;  // kp 0.3, kd 10, limits 0.2 rad/s^2
+  ControlConfig c;  // kd 10, limits 0.2 rad/s^2
+  c.kp = 0.3;       // Table I (the default preset's is 0.6, see core/config.hpp)
   const Eigen::Vector3d small = PdCommand({0.1, -0.2}, {0.1, -0.2}, c);
   EXPECT_NEAR(small.y(), 0.03, 1e-12);  // kp * e
   EXPECT_NEAR(small.z(), -0.06, 1e-12);
