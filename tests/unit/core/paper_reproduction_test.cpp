@@ -66,18 +66,16 @@ void ExpectRows(const Reading& reading, const std::vector<Row>& rows) {
   }
 }
 
-// The preset as it stands: Table II's width (two-sample interval
-// difference, range sigma 0.5 m), sup tau, ALGORITHM.md's 1 m / 1 m/s
-// perturbation, no process noise.
+// The preset's reading with range sigma `range_sigma_m`: the two-sample
+// interval difference, sup tau, ALGORITHM.md's 1 m / 1 m/s perturbation, no
+// process noise.
+Reading PresetWithRangeSigma(const char* name, double range_sigma_m) {
+  return {name, range_sigma_m, VelocityEstimatorMode::kPaperDifference, ThreatTrigger::kSup, 1.0, 1.0, 0.0, 0.0};
+}
+
+// The preset as it stands: Table II's width (range sigma 0.5 m).
 TEST(PaperReproduction, PresetReading) {
-  const Reading r{"table-II / sup / 1m-1mps / off",
-                  0.5,
-                  VelocityEstimatorMode::kPaperDifference,
-                  ThreatTrigger::kSup,
-                  1.0,
-                  1.0,
-                  0.0,
-                  0.0};
+  const Reading r = PresetWithRangeSigma("table-II / sup / 1m-1mps / off", 0.5);
   ExpectRows(r, {{"s1_intersection.yaml", 44, 200, 200},
                  {"s2_head_on.yaml", 22, 200, 200},
                  {"s3_concentric.yaml", 57, 300, 300}});
@@ -85,14 +83,7 @@ TEST(PaperReproduction, PresetReading) {
 
 // OpenMAS's range sigma 0.1 m, otherwise as the preset.
 TEST(PaperReproduction, OpenMasRangeSigmaReading) {
-  const Reading r{"openmas-0.1 / sup / 1m-1mps / off",
-                  0.1,
-                  VelocityEstimatorMode::kPaperDifference,
-                  ThreatTrigger::kSup,
-                  1.0,
-                  1.0,
-                  0.0,
-                  0.0};
+  const Reading r = PresetWithRangeSigma("openmas-0.1 / sup / 1m-1mps / off", 0.1);
   ExpectRows(
       r,
       {{"s1_intersection.yaml", 10, 200, 200}, {"s2_head_on.yaml", 1, 200, 200}, {"s3_concentric.yaml", 2, 300, 300}});
