@@ -44,45 +44,104 @@ AgentNode::AgentNode(AgentOptions options)
   }
   dds::Participant& p = node_.participant();
   dds::Wakeup* w = &node_.wakeup();
-  // Readers first: by the time the world sees our join, they exist.
-  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
-  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w);
   // No state reader until a peer-to-peer run needs one: with hub delivery
   // every state sample would still be delivered to it (N^2 a step).
   state_writer_ = std::make_unique<dds::StateWriter>(p, dds::kStateTopic, w);
   join_writer_ = std::make_unique<dds::JoinWriter>(p, dds::kJoinTopic, w);
+  // Readers before the join (published by Run()): by the time the world sees
+  // it, they exist. The tick reader last: its listener uses everything above.
+  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
+  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w, [this] {
+    OnTickData();
+    return true;
+  });
 }
 
-AgentNode::~AgentNode() = default;
+AgentNode::~AgentNode() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+  }
+  tick_reader_.reset();  // no listener call after this
+}
 
 int AgentNode::Run() {
-  node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
-  log().info("joined domain {} as {}", options_.node.domain_id, node_.instance_id());
-  while (!shutdown_) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
+    log().info("joined domain {} as {}", options_.node.domain_id, node_.instance_id());
+  }
+  for (;;) {
     if (node_.stop().requested()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
       log().info("signal {}: exiting", node_.stop().signal());
       return dds::kExitOk;
     }
-    HandleAssigns();
-    HandleTicks();
-    HandleStates();
-    MaybePublishInitial();
-    MaybeStep();
-    if (shutdown_) break;
-    if (auto rc = CheckWorld()) return *rc;
-    // Wake on a tick, an assignment, a match change, or once the states the
-    // pending tick needs can all be there; at the latest for the deadline checks.
-    if (state_reader_) {
-      const std::uint64_t needed = StatesNeeded();
-      state_reader_->WakeWhenUnread(needed);
-      if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
+    // Ticks the listener has not taken (it normally takes every one).
+    const std::vector<TickSample> ticks = TakeTicks();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (listener_error_) std::rethrow_exception(listener_error_);
+      HandleAssigns();
+      HandleTicks(ticks);
+      HandleStates();
+      MaybePublishInitial();
+      MaybeStep();
+      if (shutdown_) {
+        closed_ = true;
+        break;
+      }
+      if (auto rc = CheckWorld()) {
+        closed_ = true;
+        return *rc;
+      }
+      // Wake on an assignment, a match change, a shutdown command, or once the
+      // states the pending tick needs can all be there (peer-to-peer); at the
+      // latest for the deadline checks. Hub steps happen in the listener.
+      if (state_reader_) {
+        const std::uint64_t needed = StatesNeeded();
+        state_reader_->WakeWhenUnread(needed);
+        if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
+      }
     }
     node_.wakeup().WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states.
   const bool acked = state_writer_->WaitForAcknowledgments(options_.world_timeout_s);
+  std::lock_guard<std::mutex> lock(mutex_);
   log().info("shutdown command: exiting{}", acked ? "" : " (states not acknowledged by every reader)");
   return dds::kExitOk;
+}
+
+std::vector<AgentNode::TickSample> AgentNode::TakeTicks() {
+  std::vector<TickSample> ticks;
+  tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) {
+    ticks.push_back({t, dds::PrefixOf(info.publication_handle)});
+  });
+  return ticks;
+}
+
+void AgentNode::OnTickData() {
+  const std::vector<TickSample> ticks = TakeTicks();
+  if (ticks.empty()) return;
+  bool wake = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_) return;
+    try {
+      HandleTicks(ticks);
+      MaybeStep();
+      // The main thread acts on a shutdown command, an ended run, and a
+      // peer-to-peer tick still waiting for states.
+      wake = shutdown_ || !run_ || run_->pending.has_value();
+    } catch (...) {
+      // Nothing may escape into Fast DDS: Run() rethrows it.
+      listener_error_ = std::current_exception();
+      wake = true;
+    }
+  }
+  if (wake) node_.wakeup().Notify();
 }
 
 std::uint64_t AgentNode::StatesNeeded() const {
@@ -163,16 +222,17 @@ void AgentNode::MaybePublishInitial() {
   world_.RestartTimer(Clock::now());
 }
 
-void AgentNode::HandleTicks() {
-  tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) {
+void AgentNode::HandleTicks(const std::vector<TickSample>& ticks) {
+  for (const TickSample& sample : ticks) {
+    const wire::Tick& t = sample.tick;
     // Ticks come from the world that assigned us (any world before that).
-    const std::string source = dds::PrefixOf(info.publication_handle);
+    const std::string& source = sample.source;
     const bool from_world = world_.FromWorld(source);
     if (t.command() == wire::TICK_SHUTDOWN && from_world) {
       shutdown_ = true;
-      return;
+      continue;
     }
-    if (!run_) return;  // between runs: a late tick of a finished run
+    if (!run_) continue;  // between runs: a late tick of a finished run
     const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
     std::optional<dds::Reject> bad = dds::CheckTick(t, run_->run_id, n);
     if (!bad && !from_world) bad = dds::Reject::kForeignWriter;
@@ -183,20 +243,20 @@ void AgentNode::HandleTicks() {
     }
     if (bad) {
       node_.Reject(run_->rejects, *bad, source, "tick");
-      return;
+      continue;
     }
     world_.Ticked(Clock::now());
     if (t.command() == wire::TICK_END) {
       EndRun("end of run");
-      return;
+      continue;
     }
-    if (!run_->own.IsActive()) return;  // we left the run; the others go on
+    if (!run_->own.IsActive()) continue;  // we left the run; the others go on
     if (t.step() != run_->own_step) {
       run_->rejects.Count(t.step() < run_->own_step ? dds::Reject::kStaleStep : dds::Reject::kFutureStep);
-      return;
+      continue;
     }
     run_->pending = t;
-  });
+  }
 }
 
 void AgentNode::HandleStates() {
