@@ -4,21 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/unit/core/two_agents.hpp"
+
 namespace uavsim::core {
 namespace {
 
-Scenario TwoAgents() {
-  Scenario s;
-  s.name = "t";
-  s.dt_s = 0.25;
-  for (int i = 0; i < 2; ++i) {
-    AgentSpec a;
-    a.name = i ? "B" : "A";
-    a.waypoints_enu_m = {Eigen::Vector3d(1000, 0, 0), Eigen::Vector3d(2000, 0, 0)};
-    s.agents.push_back(a);
-  }
-  return s;
-}
+Scenario TwoAgents() { return testing::TwoAgents({Eigen::Vector3d(1000, 0, 0), Eigen::Vector3d(2000, 0, 0)}); }
 
 AgentState S(std::uint32_t id, Eigen::Vector3d p) {
   AgentState s;

@@ -6,21 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/unit/core/two_agents.hpp"
+
 namespace uavsim::core {
 namespace {
 
-Scenario TwoAgents() {
-  Scenario s;
-  s.name = "t";
-  s.dt_s = 0.25;
-  for (int i = 0; i < 2; ++i) {
-    AgentSpec a;
-    a.name = i ? "B" : "A";
-    a.waypoints_enu_m = {Eigen::Vector3d(1000, 0, 0)};
-    s.agents.push_back(a);
-  }
-  return s;
-}
+Scenario TwoAgents() { return testing::TwoAgents({Eigen::Vector3d(1000, 0, 0)}); }
 
 AgentState At(std::uint32_t id, double x, AgentStatus status = AgentStatus::kActive) {
   AgentState s;
