@@ -80,6 +80,8 @@ int AgentNode::Run() {
     }
     // Ticks the listener has not taken (it normally takes every one).
     const std::vector<TickSample> ticks = TakeTicks();
+    bool create_state_reader = false;
+    std::chrono::milliseconds wait{100};
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (listener_error_) std::rethrow_exception(listener_error_);
@@ -96,6 +98,14 @@ int AgentNode::Run() {
         closed_ = true;
         return *rc;
       }
+      // A peer-to-peer run needs a state reader, created below without
+      // mutex_ (creating a reader takes Fast DDS's receive locks, which a
+      // listener holds while it waits for mutex_). Before state 0 is
+      // published (MaybePublishInitial waits for it and for every reader of
+      // the run to match our writer, the peers' included); TRANSIENT_LOCAL
+      // hands it the peers' states 0 that came before.
+      create_state_reader = run_ && !run_->hub && !state_reader_;
+      wait = std::chrono::milliseconds(run_ ? 100 : 250);
       // Wake on an assignment, a match change, a shutdown command, or once the
       // states the pending tick needs can all be there (peer-to-peer); at the
       // latest for the deadline checks. Hub steps happen in the listener.
@@ -105,7 +115,12 @@ int AgentNode::Run() {
         if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
       }
     }
-    node_.wakeup().WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
+    if (create_state_reader) {
+      // Only the main thread uses state_reader_.
+      state_reader_ = std::make_unique<dds::StateReader>(node_.participant(), dds::kStateTopic, &node_.wakeup());
+      continue;
+    }
+    node_.wakeup().WaitFor(wait);
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states.
   const bool acked = state_writer_->WaitForAcknowledgments(options_.world_timeout_s);
@@ -187,12 +202,6 @@ void AgentNode::HandleAssigns() {
       return;
     }
     r.hub = a.delivery() != wire::DELIVERY_P2P;
-    if (!r.hub && !state_reader_) {
-      // Created before state 0 is published (MaybePublishInitial waits for
-      // every reader of the run to match our writer, the peers' included);
-      // TRANSIENT_LOCAL hands it the peers' states 0 that came before.
-      state_reader_ = std::make_unique<dds::StateReader>(node_.participant(), dds::kStateTopic, &node_.wakeup());
-    }
     r.assigned_at = Clock::now();
     world_.Pin(dds::PrefixOf(info.publication_handle));
     world_.RunStarted(r.assigned_at);
@@ -205,6 +214,7 @@ void AgentNode::HandleAssigns() {
 
 void AgentNode::MaybePublishInitial() {
   if (!run_ || run_->published_initial) return;
+  if (!run_->hub && !state_reader_) return;  // created by Run() first
   // State 0 is our "ready": hold it until the state reader of every
   // participant the assignment names (world, monitors, peers with
   // peer-to-peer delivery) has matched our writer, bounded. By identity: a
