@@ -8,6 +8,12 @@
 namespace uavsim::core {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
+// WrapAngle without its remainder where the angle is in (-pi, pi] already:
+// there remainder returns it unchanged, so the value is the same.
+inline double Wrap(double a) { return a > -kPi && a <= kPi ? a : WrapAngle(a); }
+
 Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                                   const Eigen::Vector3d& candidate_velocity_mps) {
   const double share = o.share > 1e-6 ? o.share : 1e-6;
@@ -23,7 +29,6 @@ Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& 
 }  // namespace
 
 std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
-  constexpr double kPi = 3.14159265358979323846;
   const double hs = config.heading_step_rad > 0.0 ? config.heading_step_rad : kPi;
   const int kh = static_cast<int>(std::floor(kPi / hs + 1e-9));
   const double es = config.elevation_step_rad;
@@ -50,7 +55,7 @@ std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
   });
   std::vector<CandidateOffset> out;
   out.reserve(e.size());
-  for (const Entry& x : e) out.push_back({x.k * hs, x.j * es});
+  for (const Entry& x : e) out.push_back({x.k * hs, x.j * es, x.k + kh, x.j + ke});
   return out;
 }
 
@@ -145,15 +150,17 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
                                     const AvoidanceConfig& config, const TurnLimits& limits) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   constexpr double kTie = 1e-9;  // margins within this are equal
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   const double horizon = config.cone_horizon_s;
   FreeHeadingResult r;
   r.yaw_rad = preferred_yaw_rad;
   r.path_angle_rad = preferred_path_angle_rad;
   if (obstacles.empty()) return r;
+  const std::size_t n = obstacles.size();
 
   // Nearest first, so a blocked candidate is usually found at once.
-  std::vector<std::size_t> order(obstacles.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const double da = obstacles[a].position_m.squaredNorm(), db = obstacles[b].position_m.squaredNorm();
     return da != db ? da < db : a < b;
@@ -163,24 +170,19 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   const double own_speed = own_velocity_mps.norm();
   const double own_yaw = std::atan2(own_velocity_mps.y(), own_velocity_mps.x());
   const double own_el = std::atan2(own_velocity_mps.z(), std::hypot(own_velocity_mps.x(), own_velocity_mps.y()));
-  // Half of a rest-to-rest turn at the acceleration limits, per axis.
-  const auto lag_for = [&](double yaw, double el) {
+  // Half of a rest-to-rest turn at the acceleration limits, per axis, from
+  // the absolute yaw and path-angle changes.
+  const auto lag_for = [&](double dy, double de) {
     if (!lagged || own_speed < 1e-9) return 0.0;
-    const double dy = std::fabs(WrapAngle(yaw - own_yaw)), de = std::fabs(el - own_el);
     const double ly = limits.yaw_accel_radps2 > 0.0 ? std::sqrt(dy / limits.yaw_accel_radps2) : 0.0;
     const double le = limits.pitch_accel_radps2 > 0.0 ? std::sqrt(de / limits.pitch_accel_radps2) : 0.0;
     return std::max(ly, le);
   };
   const double wv = config.vertical_cost_weight;
   const double wt = config.turn_cost_weight;
-  // Cost of a candidate: its change from the preferred direction plus the
-  // weighted turn from the current flight direction (commitment: a choice
-  // once begun stays cheaper than its mirror image).
-  const auto turn_cost = [&](double yaw, double el) {
-    return std::fabs(WrapAngle(yaw - own_yaw)) + wv * std::fabs(el - own_el);
-  };
   const Eigen::Vector3d preferred = speed_mps * FlightDirection(preferred_path_angle_rad, preferred_yaw_rad);
-  const double preferred_lag = lag_for(preferred_yaw_rad, preferred_path_angle_rad);
+  const double preferred_lag =
+      lag_for(std::fabs(Wrap(preferred_yaw_rad - own_yaw)), std::fabs(preferred_path_angle_rad - own_el));
   double preferred_margin = kInf;
   for (std::size_t i : order) {
     const double m = ConflictMarginWithLag(obstacles[i], own_velocity_mps, preferred, preferred_lag, horizon);
@@ -197,58 +199,142 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const double el = preferred_path_angle_rad + c.elevation_rad;
     return !(std::fabs(el) > max_el + 1e-9 && c.elevation_rad != 0.0);
   };
+  // The trigonometry of each distinct heading and path angle, once per step
+  // (FlightDirection's arithmetic, so the velocities are the same bits).
+  struct Trig {
+    double angle = 0.0, cos = 1.0, sin = 0.0;
+    bool done = false;
+  };
+  std::vector<Trig> yaw_trig, el_trig;
+  const auto trig = [](std::vector<Trig>& table, int slot, double angle) -> const Trig& {
+    const std::size_t k = slot >= 0 ? static_cast<std::size_t>(slot) : 0;
+    if (k >= table.size()) table.resize(k + 1);
+    Trig& t = table[k];
+    if (!t.done || !(t.angle == angle && std::signbit(t.angle) == std::signbit(angle))) {
+      t = {angle, std::cos(angle), std::sin(angle), true};
+    }
+    return t;
+  };
+  // A candidate as evaluated in this step: direction, cost, turn lag, and the
+  // least of the margins computed so far (an upper bound of its margin, and
+  // the margin itself once every obstacle is in it).
+  struct Evaluated {
+    std::size_t grid_index = 0;
+    bool complete = false;
+    double yaw_rad = 0.0, path_angle_rad = 0.0, cost = 0.0, lag_s = 0.0;
+    double margin_bound_m = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  };
+  std::vector<Evaluated> cand;  // in grid order
+  cand.reserve(64);
+  const auto evaluate = [&](std::size_t g, double pref_cost) {
+    const CandidateOffset& c = grid[g];
+    Evaluated e;
+    e.grid_index = g;
+    e.path_angle_rad = preferred_path_angle_rad + c.elevation_rad;
+    e.yaw_rad = Wrap(preferred_yaw_rad + c.heading_rad);
+    const double dy = std::fabs(Wrap(e.yaw_rad - own_yaw)), de = std::fabs(e.path_angle_rad - own_el);
+    e.cost = pref_cost + wt * (dy + wv * de);
+    e.lag_s = lag_for(dy, de);
+    const Trig& ty = trig(yaw_trig, c.heading_slot, e.yaw_rad);
+    const Trig& te = trig(el_trig, c.elevation_slot, e.path_angle_rad);
+    e.velocity_mps = speed_mps * Eigen::Vector3d(te.cos * ty.cos, te.cos * ty.sin, te.sin);
+    return e;
+  };
+  const auto pref_cost_of = [&](const CandidateOffset& c) {
+    return std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad);
+  };
+
   // 1. The cheapest free candidate. The grid is in ascending preference cost
   // and the total cost is at least that, so the scan stops once the
-  // preference cost alone reaches the best total.
+  // preference cost alone reaches the best total. Whether a candidate is
+  // free does not depend on the order the obstacles are tested in, so the
+  // obstacle that blocked the last candidate is tested first.
+  std::vector<std::size_t> probe = order;
   double best_cost = kInf;
-  for (const CandidateOffset& c : grid) {
+  std::size_t best = kNone;
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    const CandidateOffset& c = grid[g];
     if (c.heading_rad == 0.0 && c.elevation_rad == 0.0) continue;  // the preferred: blocked
-    const double pref_cost = std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad);
+    const double pref_cost = pref_cost_of(c);
     if (pref_cost >= best_cost) break;
     if (!valid(c)) continue;
     const double el = preferred_path_angle_rad + c.elevation_rad;
-    const double yaw = WrapAngle(preferred_yaw_rad + c.heading_rad);
-    const double cost = pref_cost + wt * turn_cost(yaw, el);
+    const double yaw = Wrap(preferred_yaw_rad + c.heading_rad);
+    const double cost = pref_cost + wt * (std::fabs(Wrap(yaw - own_yaw)) + wv * std::fabs(el - own_el));
     if (cost >= best_cost) continue;
-    const Eigen::Vector3d v = speed_mps * FlightDirection(el, yaw);
-    const double lag = lag_for(yaw, el);
+    Evaluated& e = cand.emplace_back(evaluate(g, pref_cost));
     double m = kInf;
-    for (std::size_t i : order) {
-      m = std::min(m, ConflictMarginWithLag(obstacles[i], own_velocity_mps, v, lag, horizon));
-      if (m <= 0.0) break;
+    bool blocked = false;
+    for (std::size_t j = 0; j < n; ++j) {
+      m = std::min(m, ConflictMarginWithLag(obstacles[probe[j]], own_velocity_mps, e.velocity_mps, e.lag_s, horizon));
+      if (m <= 0.0) {
+        std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
+                    probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
+        blocked = true;
+        e.complete = j + 1 == n;
+        break;
+      }
     }
-    if (m > 0.0) {
-      best_cost = cost;
-      r.yaw_rad = yaw;
-      r.path_angle_rad = el;
-      r.worst_margin_m = m;
+    e.margin_bound_m = m;
+    if (!blocked) {
+      e.complete = true;
+      best_cost = e.cost;
+      best = cand.size() - 1;
     }
   }
-  if (best_cost < kInf) return r;
+  if (best != kNone) {
+    r.yaw_rad = cand[best].yaw_rad;
+    r.path_angle_rad = cand[best].path_angle_rad;
+    r.worst_margin_m = cand[best].margin_bound_m;
+    return r;
+  }
 
   // 2. Every candidate conflicts: the one whose worst margin (the deepest
   // predicted intrusion into any inflated safe sphere, over all obstacles)
-  // is smallest wins; equal margins go to the cheaper candidate.
+  // is smallest wins; equal margins go to the cheaper candidate. Here scan 1
+  // has evaluated every valid candidate but the preferred: a candidate whose
+  // bound from it is already below the best margin cannot win.
   r.blocked = true;
   double best_margin = -kInf;
   best_cost = kInf;
-  for (const CandidateOffset& c : grid) {
+  std::size_t next = 0;  // into cand
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    const CandidateOffset& c = grid[g];
     if (!valid(c)) continue;
-    const double el = preferred_path_angle_rad + c.elevation_rad;
-    const double yaw = WrapAngle(preferred_yaw_rad + c.heading_rad);
-    const double cost = std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad) + wt * turn_cost(yaw, el);
-    const Eigen::Vector3d v = speed_mps * FlightDirection(el, yaw);
-    const double lag = lag_for(yaw, el);
-    double m = kInf;
-    for (std::size_t i : order) {
-      m = std::min(m, ConflictMarginWithLag(obstacles[i], own_velocity_mps, v, lag, horizon));
-      if (m < best_margin - kTie) break;  // cannot win
+    // Scan 1's entries are in grid order; only the preferred is missing.
+    Evaluated fresh;
+    const Evaluated* ep = &fresh;
+    if (next < cand.size() && cand[next].grid_index == g) {
+      ep = &cand[next++];
+    } else {
+      fresh = evaluate(g, pref_cost_of(c));
+      const auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
+      if (same(fresh.yaw_rad, preferred_yaw_rad) && same(fresh.path_angle_rad, preferred_path_angle_rad)) {
+        fresh.margin_bound_m = preferred_margin;  // the same velocity and lag: computed above
+        fresh.complete = true;
+      }
     }
-    if (m > best_margin + kTie || (m >= best_margin - kTie && cost < best_cost)) {
+    const Evaluated& e = *ep;
+    if (e.margin_bound_m < best_margin - kTie) continue;  // cannot win
+    double m = e.margin_bound_m;
+    if (!e.complete) {
+      // The obstacle that ended the last such evaluation first: the minimum
+      // does not depend on the order, and a loser is usually found at once.
+      for (std::size_t j = 0; j < n; ++j) {
+        m = std::min(m, ConflictMarginWithLag(obstacles[probe[j]], own_velocity_mps, e.velocity_mps, e.lag_s, horizon));
+        if (m < best_margin - kTie) {  // cannot win
+          std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
+                      probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
+          break;
+        }
+      }
+    }
+    if (m > best_margin + kTie || (m >= best_margin - kTie && e.cost < best_cost)) {
       best_margin = std::max(best_margin, m);
-      best_cost = cost;
-      r.yaw_rad = yaw;
-      r.path_angle_rad = el;
+      best_cost = e.cost;
+      r.yaw_rad = e.yaw_rad;
+      r.path_angle_rad = e.path_angle_rad;
       r.worst_margin_m = m;
     }
   }

@@ -48,9 +48,14 @@ struct ConeObstacle {
 };
 
 // One candidate: offsets from the preferred direction, in preference order.
+// The slots number the grid's distinct heading and path-angle offsets
+// (MakeCandidateGrid sets them), so that ChooseFreeHeading evaluates the
+// trigonometry of each once per step, not once per candidate.
 struct CandidateOffset {
-  double heading_rad;    // added to the preferred yaw
-  double elevation_rad;  // added to the preferred path angle
+  double heading_rad;      // added to the preferred yaw
+  double elevation_rad;    // added to the preferred path angle
+  int heading_slot = 0;    // index of heading_rad among the distinct heading offsets
+  int elevation_slot = 0;  // index of elevation_rad among the distinct path-angle offsets
 };
 // The candidate grid of `config` in preference order: |heading offset| +
 // vertical_cost_weight |elevation offset| ascending, right before left, level before climbing.
