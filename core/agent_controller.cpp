@@ -110,15 +110,15 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
                                      spec_.radius_m + ac.safety_factor * rb, ac.orca_horizon_s, dt_s_));
       cone_index.push_back(out.decision.obstacles.size());
     } else if (c && avoid) {
-      const AvoidanceResult r = EvaluateObstacle({m.relative_position_m, *c, m.radius_m},
-                                                 {me.velocity_enu_mps, spec_.radius_m}, algorithm_.avoidance);
+      // The free-heading cones need the classification only (no Eq. 10 correction).
+      const AvoidanceResult r = EvaluateObstacle(
+          {m.relative_position_m, *c, m.radius_m}, {me.velocity_enu_mps, spec_.radius_m}, algorithm_.avoidance,
+          free_heading ? EvaluationScope::kClassification : EvaluationScope::kFull);
       d.threat = r.threat;
       d.conflict = r.conflict;
       d.head_on = r.head_on;
       d.tau_s = r.tau_s;
       d.r_res_m = r.r_res_m;
-      const bool usable = algorithm_.avoidance.unusable_set == UnusableSet::kWholeCircle ||
-                          UsableSet(r.avoidance_m, own.attitude_rad.z(), own.attitude_rad.y());
       if (free_heading) {
         const IVec3 vb = IVec3(va_flight) + *c;
         if (vb.IsBounded() && m.relative_position_m.IsBounded() && !r.r_safe_m.IsEmpty()) {
@@ -137,7 +137,8 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
           cones.push_back(k);
           cone_index.push_back(out.decision.obstacles.size());
         }
-      } else if (r.conflict && usable) {
+      } else if (r.conflict && (algorithm_.avoidance.unusable_set == UnusableSet::kWholeCircle ||
+                                UsableSet(r.avoidance_m, own.attitude_rad.z(), own.attitude_rad.y()))) {
         const Interval inv = Interval(1.0) / Norm(m.relative_position_m);
         sets.push_back({out.decision.obstacles.size(), inv.IsEmpty() ? 0.0 : inv.Mid(), r.avoidance_m});
       }

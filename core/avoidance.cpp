@@ -32,7 +32,7 @@ Eigen::Vector3d RightOf(const Eigen::Vector3d& v) {
 // Eqs. 4-11 in interval arithmetic (CorrectionForm::kLiteral), with the
 // options of docs/PAPER.md. `r` has tau, r_safe and the trigger set.
 AvoidanceResult EvaluateLiteral(const IVec3& s, const IVec3& c, const IVec3& va, AvoidanceResult r,
-                                const AvoidanceConfig& config, double horizon) {
+                                const AvoidanceConfig& config, double horizon, EvaluationScope scope) {
   const Interval tau_geom = config.negative_tau == NegativeTau::kClip
                                 ? Intersect(r.tau_s, Interval(0.0, horizon))
                                 : Intersect(r.tau_s, Interval(-std::numeric_limits<double>::infinity(), horizon));
@@ -50,12 +50,13 @@ AvoidanceResult EvaluateLiteral(const IVec3& s, const IVec3& c, const IVec3& va,
   r.r_res_m = r.r_safe_m - miss_norm;  // Eq. 7
   r.conflict = r.threat && r.r_res_m.hi() > 0.0;
   if (!r.conflict) return r;
+  const Eigen::Vector3d miss_mid = r.miss_m.Mid();
+  r.head_on = miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi();
+  if (scope == EvaluationScope::kClassification) return r;
   const IVec3 vb = va + c;
   const Interval share = Norm(vb) / (Norm(va) + Norm(vb));
-  const Eigen::Vector3d miss_mid = r.miss_m.Mid();
-  if (miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi()) {
+  if (r.head_on) {
     r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * RightOf(va.Mid()));
-    r.head_on = true;
   } else {
     // Eq. 10: share [r_res] / |[r_m]| (-[r_m]) = share [r_res] (-[r_m]/|[r_m]|),
     // the unit vector enclosed as one function (UnitVector), not as a box
@@ -139,7 +140,8 @@ bool UsableSet(const IVec3& u, double yaw_rad, double pitch_rad) {
   return !a.heading_rad.IsEmpty() && a.heading_rad.Width() < kTwoPi && a.elevation_rad.IsBounded();
 }
 
-AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& own, const AvoidanceConfig& config) {
+AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& own, const AvoidanceConfig& config,
+                                 EvaluationScope scope) {
   const bool point = config.mode == AvoidanceMode::kPoint;
   const IVec3 s = point ? Collapse(obstacle.relative_position_m) : obstacle.relative_position_m;
   const IVec3 c = point ? Collapse(obstacle.relative_velocity_mps) : obstacle.relative_velocity_mps;
@@ -158,15 +160,18 @@ AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double horizon = config.tau_horizon_s > 0.0 ? config.tau_horizon_s : kInf;
   const bool literal = config.correction == CorrectionForm::kLiteral && !point;
-  if (literal) return EvaluateLiteral(s, c, va, r, config, horizon);
+  if (literal) return EvaluateLiteral(s, c, va, r, config, horizon, scope);
   const Interval tau_geom = Intersect(r.tau_s, Interval(0.0, horizon));
   if (tau_geom.IsEmpty()) return r;
-
-  r.miss_m = s + c * tau_geom;
-  const IVec3 vb = va + c;
-  const Interval share = Norm(vb) / (Norm(va) + Norm(vb));
+  const bool full = scope == EvaluationScope::kFull;
+  // Eq. 10's share of the correction: the agent's part of the pair's change.
+  const auto share_of = [&]() {
+    const IVec3 vb = va + c;
+    return Norm(vb) / (Norm(va) + Norm(vb));
+  };
 
   if (config.correction == CorrectionForm::kConservative && !point) {
+    if (full) r.miss_m = s + c * tau_geom;
     // |r_m| = |S x c| / |c| has each box once per factor, so its enclosure is
     // far tighter than |S + c tau| (where c appears twice and tau is wide).
     const Interval miss_norm = Norm(Cross(s, c)) / Norm(c);
@@ -178,26 +183,24 @@ AvoidanceResult EvaluateObstacle(const ObstacleInput& obstacle, const OwnInput& 
     r.conflict = r.threat && r.r_res_m.hi() > 0.0 && tau_mid > 0.0;
     if (!r.conflict) return r;
     const Eigen::Vector3d miss_mid = sm + cm * tau_mid;
-    Eigen::Vector3d away;
-    if (miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi()) {
-      away = RightOf(va.Mid());
-      r.head_on = true;
-    } else {
-      away = -miss_mid.normalized();
-    }
-    r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * away);
+    r.head_on = miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi();
+    if (!full) return r;
+    const Eigen::Vector3d away = r.head_on ? RightOf(va.Mid()) : Eigen::Vector3d(-miss_mid.normalized());
+    r.correction_m = IVec3(share_of().Mid() * r.r_res_m.hi() * away);
     r.avoidance_m = va * Interval(tau_mid) + r.correction_m;  // Eq. 11 at the midpoint tau
     return r;
   }
 
+  r.miss_m = s + c * tau_geom;
   r.r_res_m = r.r_safe_m - Norm(r.miss_m);
   r.conflict = r.threat && r.r_res_m.hi() > 0.0;
   if (!r.conflict) return r;
   const Eigen::Vector3d miss_mid = r.miss_m.Mid();
-  const bool head_on = miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi();
-  if (head_on) {
+  r.head_on = miss_mid.norm() < config.head_on_fraction * r.r_safe_m.hi();
+  if (!full) return r;
+  const Interval share = share_of();
+  if (r.head_on) {
     r.correction_m = IVec3(share.Mid() * r.r_res_m.hi() * RightOf(va.Mid()));
-    r.head_on = true;
   } else {
     // Eq. 10 on points (the interval forms returned above).
     r.correction_m = IVec3(share.Mid() * r.r_res_m.Mid() * (-miss_mid.normalized()));
