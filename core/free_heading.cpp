@@ -109,27 +109,55 @@ double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& ow
   return t2 < kInf ? lag + t2 : kInf;
 }
 
-double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
-                      const Eigen::Vector3d& candidate_velocity_mps, double horizon_s) {
+namespace {
+
+// ConflictMargin in two parts: what does not depend on the horizon (the
+// relative motion and the unclamped minimiser of f), and its value over a
+// horizon. So the margin over the turn lag of a candidate, flown at the
+// current velocity, is set up once per obstacle and step.
+struct MarginSetup {
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();  // mid [S]
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // obstacle relative to the agent
+  double r0 = 0.0;                              // R + rho_S
+  double a = 0.0;                               // rho_v
+  double t_min = 0.0;                           // stationary point of f; +inf if f never rises
+};
+
+MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                        const Eigen::Vector3d& candidate_velocity_mps) {
   const Eigen::Vector3d v_eff = EffectiveVelocity(o, own_velocity_mps, candidate_velocity_mps);
-  const Eigen::Vector3d u = o.velocity_mps - v_eff;  // obstacle relative to the agent
-  const Eigen::Vector3d& s = o.position_m;
-  const double r0 = o.safe_radius_m + o.position_radius_m;
-  const double a = o.velocity_radius_mps;
-  const double T = std::max(0.0, horizon_s);
+  MarginSetup m;
+  m.u = o.velocity_mps - v_eff;
+  m.s = o.position_m;
+  m.r0 = o.safe_radius_m + o.position_radius_m;
+  m.a = o.velocity_radius_mps;
   // f(t) = |s + u t| - (r0 + a t) is convex: its minimum over [0, T] is at
   // the stationary point, clamped. With x = t - t_c (t_c the closest
   // approach, d its distance): |u|^2 x / sqrt(|u|^2 x^2 + d^2) = a gives
   // x = a d / sqrt(|u|^2 (|u|^2 - a^2)). If |u| <= a, f never rises: t = T.
-  const double uu = u.squaredNorm();
-  double t = T;
+  const double uu = m.u.squaredNorm();
+  const double a = m.a;
+  m.t_min = std::numeric_limits<double>::infinity();
   if (uu > a * a && uu > 1e-18) {
-    const double su = s.dot(u);
+    const double su = m.s.dot(m.u);
     const double tc = -su / uu;
-    const double d = std::sqrt(std::max(0.0, s.squaredNorm() - su * su / uu));
-    t = std::clamp(tc + a * d / std::sqrt(uu * (uu - a * a)), 0.0, T);
+    const double d = std::sqrt(std::max(0.0, m.s.squaredNorm() - su * su / uu));
+    m.t_min = tc + a * d / std::sqrt(uu * (uu - a * a));
   }
-  return (s + u * t).norm() - (r0 + a * t);
+  return m;
+}
+
+double MarginOver(const MarginSetup& m, double horizon_s) {
+  const double T = std::max(0.0, horizon_s);
+  const double t = std::clamp(m.t_min, 0.0, T);  // +inf gives T
+  return (m.s + m.u * t).norm() - (m.r0 + m.a * t);
+}
+
+}  // namespace
+
+double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                      const Eigen::Vector3d& candidate_velocity_mps, double horizon_s) {
+  return MarginOver(SetUpMargin(o, own_velocity_mps, candidate_velocity_mps), horizon_s);
 }
 
 double ConflictMarginWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
@@ -180,12 +208,38 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   };
   const double wv = config.vertical_cost_weight;
   const double wt = config.turn_cost_weight;
+  // Per obstacle, once per step: the margin's set-up at the current
+  // velocity, which every candidate flies for its turn lag.
+  std::vector<MarginSetup> before(n);
+  for (std::size_t i = 0; i < n; ++i) before[i] = SetUpMargin(obstacles[i], own_velocity_mps, own_velocity_mps);
+  // ConflictMarginWithLag of velocity v against obstacle i, but if the part
+  // before the turn already `loses` (a test of it) that part alone: then
+  // an upper bound of the margin, and `partial` says so.
+  const auto lag_margin = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s, const auto& loses, bool& partial) {
+    const ConeObstacle& o = obstacles[i];
+    partial = false;
+    if (!(lag_s > 0.0)) return ConflictMargin(o, own_velocity_mps, v, horizon);
+    const double lag = std::min(lag_s, horizon);
+    const double m1 = MarginOver(before[i], lag);
+    if (lag >= horizon) return m1;
+    if (loses(m1)) {
+      partial = true;
+      return m1;
+    }
+    ConeObstacle later = o;
+    later.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag;
+    later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag;
+    return std::min(m1, ConflictMargin(later, own_velocity_mps, v, horizon - lag));
+  };
+  const auto never = [](double) { return false; };
+  const auto blocks = [](double m) { return m <= 0.0; };
+  bool partial = false;
   const Eigen::Vector3d preferred = speed_mps * FlightDirection(preferred_path_angle_rad, preferred_yaw_rad);
   const double preferred_lag =
       lag_for(std::fabs(Wrap(preferred_yaw_rad - own_yaw)), std::fabs(preferred_path_angle_rad - own_el));
   double preferred_margin = kInf;
   for (std::size_t i : order) {
-    const double m = ConflictMarginWithLag(obstacles[i], own_velocity_mps, preferred, preferred_lag, horizon);
+    const double m = lag_margin(i, preferred, preferred_lag, never, partial);
     if (m <= 0.0) r.blocking.push_back(i);
     preferred_margin = std::min(preferred_margin, m);
   }
@@ -267,12 +321,12 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     double m = kInf;
     bool blocked = false;
     for (std::size_t j = 0; j < n; ++j) {
-      m = std::min(m, ConflictMarginWithLag(obstacles[probe[j]], own_velocity_mps, e.velocity_mps, e.lag_s, horizon));
+      m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, blocks, partial));
       if (m <= 0.0) {
         std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
                     probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
         blocked = true;
-        e.complete = j + 1 == n;
+        e.complete = j + 1 == n && !partial;
         break;
       }
     }
@@ -321,9 +375,11 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     if (!e.complete) {
       // The obstacle that ended the last such evaluation first: the minimum
       // does not depend on the order, and a loser is usually found at once.
+      const double cut = best_margin - kTie;
+      const auto loses = [cut](double v) { return v < cut; };
       for (std::size_t j = 0; j < n; ++j) {
-        m = std::min(m, ConflictMarginWithLag(obstacles[probe[j]], own_velocity_mps, e.velocity_mps, e.lag_s, horizon));
-        if (m < best_margin - kTie) {  // cannot win
+        m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, loses, partial));
+        if (m < cut) {  // cannot win
           std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
                       probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
           break;
