@@ -8,6 +8,12 @@
 namespace uavsim::core {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
+// WrapAngle without its remainder where the angle is in (-pi, pi] already:
+// there remainder returns it unchanged, so the value is the same.
+inline double Wrap(double a) { return a > -kPi && a <= kPi ? a : WrapAngle(a); }
+
 Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                                   const Eigen::Vector3d& candidate_velocity_mps) {
   const double share = o.share > 1e-6 ? o.share : 1e-6;
@@ -23,7 +29,6 @@ Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& 
 }  // namespace
 
 std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
-  constexpr double kPi = 3.14159265358979323846;
   const double hs = config.heading_step_rad > 0.0 ? config.heading_step_rad : kPi;
   const int kh = static_cast<int>(std::floor(kPi / hs + 1e-9));
   const double es = config.elevation_step_rad;
@@ -50,7 +55,7 @@ std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
   });
   std::vector<CandidateOffset> out;
   out.reserve(e.size());
-  for (const Entry& x : e) out.push_back({x.k * hs, x.j * es});
+  for (const Entry& x : e) out.push_back({x.k * hs, x.j * es, x.k + kh, x.j + ke});
   return out;
 }
 
@@ -104,27 +109,55 @@ double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& ow
   return t2 < kInf ? lag + t2 : kInf;
 }
 
-double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
-                      const Eigen::Vector3d& candidate_velocity_mps, double horizon_s) {
+namespace {
+
+// ConflictMargin in two parts: what does not depend on the horizon (the
+// relative motion and the unclamped minimiser of f), and its value over a
+// horizon. So the margin over the turn lag of a candidate, flown at the
+// current velocity, is set up once per obstacle and step.
+struct MarginSetup {
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();  // mid [S]
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // obstacle relative to the agent
+  double r0 = 0.0;                              // R + rho_S
+  double a = 0.0;                               // rho_v
+  double t_min = 0.0;                           // stationary point of f; +inf if f never rises
+};
+
+MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                        const Eigen::Vector3d& candidate_velocity_mps) {
   const Eigen::Vector3d v_eff = EffectiveVelocity(o, own_velocity_mps, candidate_velocity_mps);
-  const Eigen::Vector3d u = o.velocity_mps - v_eff;  // obstacle relative to the agent
-  const Eigen::Vector3d& s = o.position_m;
-  const double r0 = o.safe_radius_m + o.position_radius_m;
-  const double a = o.velocity_radius_mps;
-  const double T = std::max(0.0, horizon_s);
+  MarginSetup m;
+  m.u = o.velocity_mps - v_eff;
+  m.s = o.position_m;
+  m.r0 = o.safe_radius_m + o.position_radius_m;
+  m.a = o.velocity_radius_mps;
   // f(t) = |s + u t| - (r0 + a t) is convex: its minimum over [0, T] is at
   // the stationary point, clamped. With x = t - t_c (t_c the closest
   // approach, d its distance): |u|^2 x / sqrt(|u|^2 x^2 + d^2) = a gives
   // x = a d / sqrt(|u|^2 (|u|^2 - a^2)). If |u| <= a, f never rises: t = T.
-  const double uu = u.squaredNorm();
-  double t = T;
+  const double uu = m.u.squaredNorm();
+  const double a = m.a;
+  m.t_min = std::numeric_limits<double>::infinity();
   if (uu > a * a && uu > 1e-18) {
-    const double su = s.dot(u);
+    const double su = m.s.dot(m.u);
     const double tc = -su / uu;
-    const double d = std::sqrt(std::max(0.0, s.squaredNorm() - su * su / uu));
-    t = std::clamp(tc + a * d / std::sqrt(uu * (uu - a * a)), 0.0, T);
+    const double d = std::sqrt(std::max(0.0, m.s.squaredNorm() - su * su / uu));
+    m.t_min = tc + a * d / std::sqrt(uu * (uu - a * a));
   }
-  return (s + u * t).norm() - (r0 + a * t);
+  return m;
+}
+
+double MarginOver(const MarginSetup& m, double horizon_s) {
+  const double T = std::max(0.0, horizon_s);
+  const double t = std::clamp(m.t_min, 0.0, T);  // +inf gives T
+  return (m.s + m.u * t).norm() - (m.r0 + m.a * t);
+}
+
+}  // namespace
+
+double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                      const Eigen::Vector3d& candidate_velocity_mps, double horizon_s) {
+  return MarginOver(SetUpMargin(o, own_velocity_mps, candidate_velocity_mps), horizon_s);
 }
 
 double ConflictMarginWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
@@ -145,15 +178,17 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
                                     const AvoidanceConfig& config, const TurnLimits& limits) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   constexpr double kTie = 1e-9;  // margins within this are equal
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   const double horizon = config.cone_horizon_s;
   FreeHeadingResult r;
   r.yaw_rad = preferred_yaw_rad;
   r.path_angle_rad = preferred_path_angle_rad;
   if (obstacles.empty()) return r;
+  const std::size_t n = obstacles.size();
 
   // Nearest first, so a blocked candidate is usually found at once.
-  std::vector<std::size_t> order(obstacles.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const double da = obstacles[a].position_m.squaredNorm(), db = obstacles[b].position_m.squaredNorm();
     return da != db ? da < db : a < b;
@@ -163,27 +198,48 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   const double own_speed = own_velocity_mps.norm();
   const double own_yaw = std::atan2(own_velocity_mps.y(), own_velocity_mps.x());
   const double own_el = std::atan2(own_velocity_mps.z(), std::hypot(own_velocity_mps.x(), own_velocity_mps.y()));
-  // Half of a rest-to-rest turn at the acceleration limits, per axis.
-  const auto lag_for = [&](double yaw, double el) {
+  // Half of a rest-to-rest turn at the acceleration limits, per axis, from
+  // the absolute yaw and path-angle changes.
+  const auto lag_for = [&](double dy, double de) {
     if (!lagged || own_speed < 1e-9) return 0.0;
-    const double dy = std::fabs(WrapAngle(yaw - own_yaw)), de = std::fabs(el - own_el);
     const double ly = limits.yaw_accel_radps2 > 0.0 ? std::sqrt(dy / limits.yaw_accel_radps2) : 0.0;
     const double le = limits.pitch_accel_radps2 > 0.0 ? std::sqrt(de / limits.pitch_accel_radps2) : 0.0;
     return std::max(ly, le);
   };
   const double wv = config.vertical_cost_weight;
   const double wt = config.turn_cost_weight;
-  // Cost of a candidate: its change from the preferred direction plus the
-  // weighted turn from the current flight direction (commitment: a choice
-  // once begun stays cheaper than its mirror image).
-  const auto turn_cost = [&](double yaw, double el) {
-    return std::fabs(WrapAngle(yaw - own_yaw)) + wv * std::fabs(el - own_el);
+  // Per obstacle, once per step: the margin's set-up at the current
+  // velocity, which every candidate flies for its turn lag.
+  std::vector<MarginSetup> before(n);
+  for (std::size_t i = 0; i < n; ++i) before[i] = SetUpMargin(obstacles[i], own_velocity_mps, own_velocity_mps);
+  // ConflictMarginWithLag of velocity v against obstacle i, but if the part
+  // before the turn already `loses` (a test of it) that part alone: then
+  // an upper bound of the margin, and `partial` says so.
+  const auto lag_margin = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s, const auto& loses, bool& partial) {
+    const ConeObstacle& o = obstacles[i];
+    partial = false;
+    if (!(lag_s > 0.0)) return ConflictMargin(o, own_velocity_mps, v, horizon);
+    const double lag = std::min(lag_s, horizon);
+    const double m1 = MarginOver(before[i], lag);
+    if (lag >= horizon) return m1;
+    if (loses(m1)) {
+      partial = true;
+      return m1;
+    }
+    ConeObstacle later = o;
+    later.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag;
+    later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag;
+    return std::min(m1, ConflictMargin(later, own_velocity_mps, v, horizon - lag));
   };
+  const auto never = [](double) { return false; };
+  const auto blocks = [](double m) { return m <= 0.0; };
+  bool partial = false;
   const Eigen::Vector3d preferred = speed_mps * FlightDirection(preferred_path_angle_rad, preferred_yaw_rad);
-  const double preferred_lag = lag_for(preferred_yaw_rad, preferred_path_angle_rad);
+  const double preferred_lag =
+      lag_for(std::fabs(Wrap(preferred_yaw_rad - own_yaw)), std::fabs(preferred_path_angle_rad - own_el));
   double preferred_margin = kInf;
   for (std::size_t i : order) {
-    const double m = ConflictMarginWithLag(obstacles[i], own_velocity_mps, preferred, preferred_lag, horizon);
+    const double m = lag_margin(i, preferred, preferred_lag, never, partial);
     if (m <= 0.0) r.blocking.push_back(i);
     preferred_margin = std::min(preferred_margin, m);
   }
@@ -197,58 +253,144 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const double el = preferred_path_angle_rad + c.elevation_rad;
     return !(std::fabs(el) > max_el + 1e-9 && c.elevation_rad != 0.0);
   };
+  // The trigonometry of each distinct heading and path angle, once per step
+  // (FlightDirection's arithmetic, so the velocities are the same bits).
+  struct Trig {
+    double angle = 0.0, cos = 1.0, sin = 0.0;
+    bool done = false;
+  };
+  std::vector<Trig> yaw_trig, el_trig;
+  const auto trig = [](std::vector<Trig>& table, int slot, double angle) -> const Trig& {
+    const std::size_t k = slot >= 0 ? static_cast<std::size_t>(slot) : 0;
+    if (k >= table.size()) table.resize(k + 1);
+    Trig& t = table[k];
+    if (!t.done || !(t.angle == angle && std::signbit(t.angle) == std::signbit(angle))) {
+      t = {angle, std::cos(angle), std::sin(angle), true};
+    }
+    return t;
+  };
+  // A candidate as evaluated in this step: direction, cost, turn lag, and the
+  // least of the margins computed so far (an upper bound of its margin, and
+  // the margin itself once every obstacle is in it).
+  struct Evaluated {
+    std::size_t grid_index = 0;
+    bool complete = false;
+    double yaw_rad = 0.0, path_angle_rad = 0.0, cost = 0.0, lag_s = 0.0;
+    double margin_bound_m = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  };
+  std::vector<Evaluated> cand;  // in grid order
+  cand.reserve(64);
+  const auto evaluate = [&](std::size_t g, double pref_cost) {
+    const CandidateOffset& c = grid[g];
+    Evaluated e;
+    e.grid_index = g;
+    e.path_angle_rad = preferred_path_angle_rad + c.elevation_rad;
+    e.yaw_rad = Wrap(preferred_yaw_rad + c.heading_rad);
+    const double dy = std::fabs(Wrap(e.yaw_rad - own_yaw)), de = std::fabs(e.path_angle_rad - own_el);
+    e.cost = pref_cost + wt * (dy + wv * de);
+    e.lag_s = lag_for(dy, de);
+    const Trig& ty = trig(yaw_trig, c.heading_slot, e.yaw_rad);
+    const Trig& te = trig(el_trig, c.elevation_slot, e.path_angle_rad);
+    e.velocity_mps = speed_mps * Eigen::Vector3d(te.cos * ty.cos, te.cos * ty.sin, te.sin);
+    return e;
+  };
+  const auto pref_cost_of = [&](const CandidateOffset& c) {
+    return std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad);
+  };
+
   // 1. The cheapest free candidate. The grid is in ascending preference cost
   // and the total cost is at least that, so the scan stops once the
-  // preference cost alone reaches the best total.
+  // preference cost alone reaches the best total. Whether a candidate is
+  // free does not depend on the order the obstacles are tested in, so the
+  // obstacle that blocked the last candidate is tested first.
+  std::vector<std::size_t> probe = order;
   double best_cost = kInf;
-  for (const CandidateOffset& c : grid) {
+  std::size_t best = kNone;
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    const CandidateOffset& c = grid[g];
     if (c.heading_rad == 0.0 && c.elevation_rad == 0.0) continue;  // the preferred: blocked
-    const double pref_cost = std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad);
+    const double pref_cost = pref_cost_of(c);
     if (pref_cost >= best_cost) break;
     if (!valid(c)) continue;
     const double el = preferred_path_angle_rad + c.elevation_rad;
-    const double yaw = WrapAngle(preferred_yaw_rad + c.heading_rad);
-    const double cost = pref_cost + wt * turn_cost(yaw, el);
+    const double yaw = Wrap(preferred_yaw_rad + c.heading_rad);
+    const double cost = pref_cost + wt * (std::fabs(Wrap(yaw - own_yaw)) + wv * std::fabs(el - own_el));
     if (cost >= best_cost) continue;
-    const Eigen::Vector3d v = speed_mps * FlightDirection(el, yaw);
-    const double lag = lag_for(yaw, el);
+    Evaluated& e = cand.emplace_back(evaluate(g, pref_cost));
     double m = kInf;
-    for (std::size_t i : order) {
-      m = std::min(m, ConflictMarginWithLag(obstacles[i], own_velocity_mps, v, lag, horizon));
-      if (m <= 0.0) break;
+    bool blocked = false;
+    for (std::size_t j = 0; j < n; ++j) {
+      m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, blocks, partial));
+      if (m <= 0.0) {
+        std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
+                    probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
+        blocked = true;
+        e.complete = j + 1 == n && !partial;
+        break;
+      }
     }
-    if (m > 0.0) {
-      best_cost = cost;
-      r.yaw_rad = yaw;
-      r.path_angle_rad = el;
-      r.worst_margin_m = m;
+    e.margin_bound_m = m;
+    if (!blocked) {
+      e.complete = true;
+      best_cost = e.cost;
+      best = cand.size() - 1;
     }
   }
-  if (best_cost < kInf) return r;
+  if (best != kNone) {
+    r.yaw_rad = cand[best].yaw_rad;
+    r.path_angle_rad = cand[best].path_angle_rad;
+    r.worst_margin_m = cand[best].margin_bound_m;
+    return r;
+  }
 
   // 2. Every candidate conflicts: the one whose worst margin (the deepest
   // predicted intrusion into any inflated safe sphere, over all obstacles)
-  // is smallest wins; equal margins go to the cheaper candidate.
+  // is smallest wins; equal margins go to the cheaper candidate. Here scan 1
+  // has evaluated every valid candidate but the preferred: a candidate whose
+  // bound from it is already below the best margin cannot win.
   r.blocked = true;
   double best_margin = -kInf;
   best_cost = kInf;
-  for (const CandidateOffset& c : grid) {
+  std::size_t next = 0;  // into cand
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    const CandidateOffset& c = grid[g];
     if (!valid(c)) continue;
-    const double el = preferred_path_angle_rad + c.elevation_rad;
-    const double yaw = WrapAngle(preferred_yaw_rad + c.heading_rad);
-    const double cost = std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad) + wt * turn_cost(yaw, el);
-    const Eigen::Vector3d v = speed_mps * FlightDirection(el, yaw);
-    const double lag = lag_for(yaw, el);
-    double m = kInf;
-    for (std::size_t i : order) {
-      m = std::min(m, ConflictMarginWithLag(obstacles[i], own_velocity_mps, v, lag, horizon));
-      if (m < best_margin - kTie) break;  // cannot win
+    // Scan 1's entries are in grid order; only the preferred is missing.
+    Evaluated fresh;
+    const Evaluated* ep = &fresh;
+    if (next < cand.size() && cand[next].grid_index == g) {
+      ep = &cand[next++];
+    } else {
+      fresh = evaluate(g, pref_cost_of(c));
+      const auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
+      if (same(fresh.yaw_rad, preferred_yaw_rad) && same(fresh.path_angle_rad, preferred_path_angle_rad)) {
+        fresh.margin_bound_m = preferred_margin;  // the same velocity and lag: computed above
+        fresh.complete = true;
+      }
     }
-    if (m > best_margin + kTie || (m >= best_margin - kTie && cost < best_cost)) {
+    const Evaluated& e = *ep;
+    if (e.margin_bound_m < best_margin - kTie) continue;  // cannot win
+    double m = e.margin_bound_m;
+    if (!e.complete) {
+      // The obstacle that ended the last such evaluation first: the minimum
+      // does not depend on the order, and a loser is usually found at once.
+      const double cut = best_margin - kTie;
+      const auto loses = [cut](double v) { return v < cut; };
+      for (std::size_t j = 0; j < n; ++j) {
+        m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, loses, partial));
+        if (m < cut) {  // cannot win
+          std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
+                      probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
+          break;
+        }
+      }
+    }
+    if (m > best_margin + kTie || (m >= best_margin - kTie && e.cost < best_cost)) {
       best_margin = std::max(best_margin, m);
-      best_cost = cost;
-      r.yaw_rad = yaw;
-      r.path_angle_rad = el;
+      best_cost = e.cost;
+      r.yaw_rad = e.yaw_rad;
+      r.path_angle_rad = e.path_angle_rad;
       r.worst_margin_m = m;
     }
   }
