@@ -338,6 +338,13 @@ void AgentNode::MaybeStep() {
   r.own_step = k + 1;
   ++r.steps_done;
   state_writer_->Write(dds::ToWire(r.own, r.run_id, r.own_step, compute_s, &out.decision));
+  // The world's silence is counted from here: our own step and write (which
+  // can block, e.g. on a shared-memory port a killed process left locked)
+  // are not time the world kept us waiting. The watchdog check runs on the
+  // main thread, which waits for mutex_ meanwhile: stamped only at the tick,
+  // a write blocked for 3 s read as a silent world (all live agents left a
+  // 32-agent run under load, swarm_dds_kill_under_load).
+  world_.RestartTimer(Clock::now());
   r.pending.reset();
   r.states.erase(r.states.begin(), r.states.upper_bound(k));
 }

@@ -44,13 +44,11 @@ WorldNode::WorldNode(core::Scenario scenario, WorldOptions options)
   tick_writer_ = std::make_unique<dds::TickWriter>(p, dds::kTickTopic, w);
   event_writer_ = std::make_unique<dds::EventWriter>(p, dds::kEventTopic, w);
   outcome_writer_ = std::make_unique<dds::OutcomeWriter>(p, dds::kOutcomeTopic, w);
-  state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w, [this] { return OnStateData(); });
+  state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w);
   join_reader_ = std::make_unique<dds::JoinReader>(p, dds::kJoinTopic, w);
 }
 
-WorldNode::~WorldNode() {
-  state_reader_.reset();  // no listener call after this (it uses stepping_)
-}
+WorldNode::~WorldNode() = default;
 
 bool WorldNode::Reachable(const std::string& prefix, bool agent) const {
   // Agents read assign and tick and write state; monitors read all but join.

@@ -6,30 +6,21 @@
 // with peer-to-peer delivery agents read each other's states and the tick
 // names only who steps. An agent silent past the adaptive deadline
 // (core::LossDeadline) or whose participant is gone is declared lost;
-// events and the outcome are published. From tick 0 on, the states are
-// taken, the step completed and the next tick published on the DDS receive
-// thread that delivered the last state of the step (the state reader's
-// listener), not handed to the main thread, which keeps the start-up, the
-// loss deadline, real-time pacing and the shutdown; one mutex guards the
-// stepping run.
+// events and the outcome are published.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <spdlog/logger.h>
 
-#include "core/loss_deadline.hpp"
 #include "core/run_tracker.hpp"
 #include "core/scenario.hpp"
 #include "core/sensed_snapshot.hpp"
-#include "core/simulator.hpp"
 #include "dds/node.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
@@ -84,48 +75,6 @@ class WorldNode {
   void PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s, const std::vector<std::uint32_t>& active,
                    wire::TickCommand command, const std::vector<core::SensedAgent>& sensed = {});
   void PublishEvents(std::uint64_t run_id, const std::vector<core::Event>& events);
-
-  // A run's lockstep from tick 0 to its end, shared by the main thread and
-  // the state reader's listener (guarded by mutex_).
-  struct Stepping {
-    std::uint64_t run_id = 0;
-    core::Lockstep* lockstep = nullptr;
-    core::LossDeadline* deadline = nullptr;
-    std::vector<double>* compute_s = nullptr;
-    bool listener_ticks = true;  // the listener publishes the next tick (not in real time)
-    Clock::time_point wall_start;
-    double tick_period_s = 0.0;
-    // The step in flight: tick k went out at ticked_at; states k+1 of
-    // `expect` are awaited until deadline_at.
-    bool in_flight = false;
-    std::uint64_t k = 0;
-    std::vector<std::uint32_t> expect;
-    std::vector<bool> have;  // by agent id
-    std::size_t remaining = 0;
-    std::vector<core::AgentState> got;
-    Clock::time_point ticked_at, deadline_at;
-    double deadline_s = 0.0;
-    double longest_deadline_s = 0.0;
-    std::uint32_t lost = 0;
-    bool done = false;  // finished: every agent arrived, lost, or out of steps
-    std::exception_ptr error;
-  };
-  struct StateSample {
-    wire::State state;
-    std::string source;  // the writer's participant prefix
-  };
-  // Takes the states there are (any thread, without mutex_: the listener
-  // holds the reader's lock, then mutex_; never the other way round).
-  std::vector<StateSample> TakeStates();
-  // The state reader's listener: false outside a stepping run (Collect takes
-  // the states then).
-  bool OnStateData();
-  // With mutex_ held and stepping_ set:
-  void StartStep();  // publish tick k, await states k+1
-  void AcceptStates(const std::vector<StateSample>& samples);
-  // Step k is over: `missing` are declared lost, the rest of the step completes;
-  // the next tick goes out unless real time paces it (then the main thread does).
-  void CompleteStep(const std::vector<std::uint32_t>& missing);
   void Progress(std::uint64_t k, bool force);
   void Shutdown();
   spdlog::logger& log() { return node_.log(); }
@@ -143,8 +92,6 @@ class WorldNode {
   std::unique_ptr<dds::JoinReader> join_reader_;
   std::unique_ptr<dds::StateReader> state_reader_;
   Admission admission_;
-  std::mutex mutex_;                      // guards stepping_ (and what it points to)
-  std::optional<Stepping> stepping_;      // set from tick 0 to the run's end
   std::vector<std::string> slot_prefix_;  // participant of each slot in the current run
   dds::RejectCounter run_rejects_;        // state samples rejected in the current run
   Clock::time_point last_progress_;

@@ -91,80 +91,52 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
 
   core::LossDeadline deadline({options_.lost_deadline_s, options_.lost_deadline_factor,
                                std::max(options_.lost_deadline_max_s, options_.lost_deadline_s), 64});
-  const auto wall_start = Clock::now();
   double longest_deadline_s = deadline.deadline_s();
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    Stepping& st = stepping_.emplace();
-    st.run_id = run_id;
-    st.lockstep = &lockstep;
-    st.deadline = &deadline;
-    st.compute_s = &compute_s;
-    st.listener_ticks = !options_.realtime;
-    st.wall_start = wall_start;
-    st.tick_period_s = scenario_.dt_s / options_.speed;
-    st.longest_deadline_s = longest_deadline_s;
-    st.lost = lost;
-    st.done = lockstep.finished() || interrupted;
-    if (!st.done) StartStep();
-  }
-  // The listener completes steps and publishes ticks; this thread waits for
-  // the end, declares agents lost at the deadline or when their participant
-  // is gone, paces real-time runs, and takes any states the listener left.
-  std::exception_ptr error;
-  while (!interrupted) {
-    const std::vector<StateSample> samples = TakeStates();
-    std::unique_lock<std::mutex> lock(mutex_);
-    Stepping& st = *stepping_;
-    if (st.error) {
-      error = st.error;
-      break;
+  const auto wall_start = Clock::now();
+  const double tick_period_s = scenario_.dt_s / options_.speed;
+  while (!lockstep.finished() && !interrupted) {
+    const std::uint64_t k = lockstep.step();
+    const std::vector<std::uint32_t> active = lockstep.Active();
+    if (options_.realtime) {
+      const auto due = wall_start + Seconds(static_cast<double>(k) * tick_period_s);
+      while (Clock::now() < due && !stop().requested()) wakeup().WaitUntil(due);
     }
-    if (st.in_flight) AcceptStates(samples);
-    if (st.in_flight && st.remaining == 0) CompleteStep({});
-    if (st.done) break;
-    if (stop().requested()) {
+    PublishTick(run_id, k, lockstep.time_s(), active, wire::TICK_STEP,
+                options_.hub_delivery ? core::SensedSnapshot(lockstep.states()) : std::vector<core::SensedAgent>{});
+    const auto ticked_at = Clock::now();
+    // Before the first completed step nothing is known about this machine's
+    // pace (a loaded machine's first step can take seconds): the start
+    // timeout applies, as for state 0.
+    const double deadline_s =
+        deadline.observed() == 0 ? std::max(deadline.deadline_s(), options_.start_timeout_s) : deadline.deadline_s();
+    longest_deadline_s = std::max(longest_deadline_s, deadline_s);
+    if (!Collect(run_id, k + 1, active, ticked_at + Seconds(deadline_s), got, missing, compute_s)) {
       interrupted = true;
       break;
     }
-    const auto now = Clock::now();
-    Clock::time_point wait_until;
-    if (!st.in_flight) {  // real time: the next tick when it is due
-      const auto due = st.wall_start + Seconds(static_cast<double>(lockstep.step()) * st.tick_period_s);
-      if (now >= due) {
-        StartStep();
-        continue;
-      }
-      wait_until = due;
-    } else {
-      // A participant that left (clean exit, or its 5 s lease expired after
-      // a SIGKILL) will not answer.
-      bool gone = false;
-      for (std::uint32_t id : st.expect) {
-        if (st.have[id]) continue;
-        const std::string& p = slot_prefix_[id];
-        if (!state_reader_->matched().Has(p) || state_reader_->not_alive().Has(p)) gone = true;
-      }
-      if (gone || now >= st.deadline_at) {
-        std::vector<std::uint32_t> missing_now;
-        for (std::uint32_t id : st.expect) {
-          if (!st.have[id]) missing_now.push_back(id);
-        }
-        CompleteStep(missing_now);
-        continue;
-      }
-      wait_until = st.deadline_at;
+    // Only complete steps teach the deadline: the step an agent died in says
+    // nothing about how slow the machine is.
+    if (missing.empty()) deadline.Observe(std::chrono::duration<double>(Clock::now() - ticked_at).count());
+    for (std::uint32_t id : missing) {
+      log().warn(
+          "agent {}: no state {} within {:.2f} s of tick {} (loss deadline: floor {:.2f} s, slowest recent "
+          "step {:.3f} s)",
+          id, k + 1, deadline_s, k, options_.lost_deadline_s, deadline.slowest_recent_s());
     }
-    lock.unlock();
-    wakeup().WaitUntil(wait_until);
+    for (std::uint32_t id : missing) {
+      PublishEvents(run_id, {lockstep.MarkLost(id)});
+      ++lost;
+    }
+    if (lockstep.finished()) break;  // every active agent lost: nothing to complete
+    if (log().should_log(spdlog::level::trace)) {
+      for (const auto& s : got) {
+        log().trace("state k={} id={} x={:a} y={:a} z={:a} st={}", k + 1, s.id, s.position_enu_m.x(),
+                    s.position_enu_m.y(), s.position_enu_m.z(), static_cast<int>(s.status));
+      }
+    }
+    PublishEvents(run_id, lockstep.Complete(got));
+    Progress(lockstep.step(), false);
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    lost = stepping_->lost;
-    longest_deadline_s = stepping_->longest_deadline_s;
-    stepping_.reset();  // the listener leaves the states to Collect again
-  }
-  if (error) std::rethrow_exception(error);
   if (interrupted) {
     log().warn("interrupted by signal {}: aborting the run", stop().signal());
     lockstep.Abort();
@@ -196,122 +168,6 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
   std::printf("%s\n", core::FormatReport(report).c_str());
   std::fflush(stdout);
   return interrupted ? dds::kExitInterrupted : dds::kExitOk;
-}
-
-}  // namespace uavsim::world
-
-namespace uavsim::world {
-
-std::vector<WorldNode::StateSample> WorldNode::TakeStates() {
-  std::vector<StateSample> samples;
-  state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo& info) {
-    samples.push_back({s, dds::PrefixOf(info.publication_handle)});
-  });
-  return samples;
-}
-
-bool WorldNode::OnStateData() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!stepping_) return false;  // start-up or between runs: Collect takes them
-  Stepping& st = *stepping_;
-  if (st.done || st.error) return true;  // the main thread is about to end the run
-  bool wake = false;
-  try {
-    // Under mutex_: the main thread takes states only without it.
-    const std::vector<StateSample> samples = TakeStates();
-    if (st.in_flight) AcceptStates(samples);
-    if (st.in_flight && st.remaining == 0) CompleteStep({});
-    // The main thread acts on the run's end and paces real-time ticks.
-    wake = st.done || !st.in_flight;
-  } catch (...) {
-    // Nothing may escape into Fast DDS: RunOnce rethrows it.
-    st.error = std::current_exception();
-    wake = true;
-  }
-  if (wake) wakeup().Notify();
-  return true;
-}
-
-void WorldNode::StartStep() {
-  Stepping& st = *stepping_;
-  core::Lockstep& lockstep = *st.lockstep;
-  st.k = lockstep.step();
-  st.expect = lockstep.Active();
-  PublishTick(st.run_id, st.k, lockstep.time_s(), st.expect, wire::TICK_STEP,
-              options_.hub_delivery ? core::SensedSnapshot(lockstep.states()) : std::vector<core::SensedAgent>{});
-  st.ticked_at = Clock::now();
-  // Before the first completed step nothing is known about this machine's
-  // pace (a loaded machine's first step can take seconds): the start
-  // timeout applies, as for state 0.
-  st.deadline_s = st.deadline->observed() == 0 ? std::max(st.deadline->deadline_s(), options_.start_timeout_s)
-                                               : st.deadline->deadline_s();
-  st.longest_deadline_s = std::max(st.longest_deadline_s, st.deadline_s);
-  st.deadline_at = st.ticked_at + Seconds(st.deadline_s);
-  st.have.assign(scenario_.agents.size(), false);
-  st.remaining = st.expect.size();
-  st.got.clear();
-  st.in_flight = true;
-}
-
-void WorldNode::AcceptStates(const std::vector<StateSample>& samples) {
-  Stepping& st = *stepping_;
-  const std::uint32_t n = static_cast<std::uint32_t>(scenario_.agents.size());
-  const std::uint64_t step = st.k + 1;
-  for (const StateSample& sample : samples) {
-    const wire::State& s = sample.state;
-    std::optional<dds::Reject> bad = dds::CheckState(s, st.run_id, n, {step, step});
-    // Slot k's states come only from the participant assigned slot k.
-    if (!bad && sample.source != slot_prefix_[s.agent_id()]) bad = dds::Reject::kForeignWriter;
-    if (bad) {
-      node_.Reject(run_rejects_, *bad, sample.source, "state", "",
-                   fmt::format(": agent {}, run {}, step {}; expected step {}", s.agent_id(), core::Hex16(s.run_id()),
-                               s.step(), step));
-      continue;
-    }
-    if (st.have[s.agent_id()] || std::find(st.expect.begin(), st.expect.end(), s.agent_id()) == st.expect.end()) {
-      continue;
-    }
-    st.have[s.agent_id()] = true;
-    st.got.push_back(dds::FromWire(s));
-    (*st.compute_s)[s.agent_id()] = s.compute_time_s();
-    --st.remaining;
-  }
-}
-
-void WorldNode::CompleteStep(const std::vector<std::uint32_t>& missing) {
-  Stepping& st = *stepping_;
-  core::Lockstep& lockstep = *st.lockstep;
-  st.in_flight = false;
-  // Only complete steps teach the deadline: the step an agent died in says
-  // nothing about how slow the machine is.
-  if (missing.empty()) st.deadline->Observe(std::chrono::duration<double>(Clock::now() - st.ticked_at).count());
-  for (std::uint32_t id : missing) {
-    log().warn(
-        "agent {}: no state {} within {:.2f} s of tick {} (loss deadline: floor {:.2f} s, slowest recent "
-        "step {:.3f} s)",
-        id, st.k + 1, st.deadline_s, st.k, options_.lost_deadline_s, st.deadline->slowest_recent_s());
-  }
-  for (std::uint32_t id : missing) {
-    PublishEvents(st.run_id, {lockstep.MarkLost(id)});
-    ++st.lost;
-  }
-  if (lockstep.finished()) {  // every active agent lost: nothing to complete
-    st.done = true;
-    return;
-  }
-  if (log().should_log(spdlog::level::trace)) {
-    for (const auto& s : st.got) {
-      log().trace("state k={} id={} x={:a} y={:a} z={:a} st={}", st.k + 1, s.id, s.position_enu_m.x(),
-                  s.position_enu_m.y(), s.position_enu_m.z(), static_cast<int>(s.status));
-    }
-  }
-  PublishEvents(st.run_id, lockstep.Complete(st.got));
-  Progress(lockstep.step(), false);
-  if (lockstep.finished()) {
-    st.done = true;
-  } else if (st.listener_ticks) {
-    StartStep();
-  }
 }
 
 }  // namespace uavsim::world
