@@ -61,8 +61,8 @@ bool UsableSet(const IVec3& u, double yaw_rad, double pitch_rad);
 // What EvaluateObstacle computes. kClassification: tau, r_safe, r_res,
 // threat, conflict and head_on only (the same values as kFull), for a caller
 // that resolves the conflict by other means (the free-heading cones):
-// correction_m and avoidance_m are left empty, and so is miss_m where only
-// the correction needs it (the conservative form).
+// correction_m and avoidance_m keep their defaults (zero), and so does miss_m
+// where only the correction needs it (the conservative form).
 enum class EvaluationScope { kFull, kClassification };
 
 // Evaluates one obstacle. `mode` must be kPoint or kInterval; in kPoint mode

@@ -126,5 +126,41 @@ TEST(EvaluateObstacle, IntervalModeEnclosesThePointResultAndIsConservative) {
   EXPECT_LE(ri.correction_m.x.Mid(), rp.correction_m.x.Mid() + 1e-12);
 }
 
+TEST(EvaluateObstacle, ClassificationScopeGivesTheFullScopesClassification) {
+  // The free-heading resolution asks for the classification only; it must be
+  // the same bits as the full evaluation's, in every correction form, and
+  // leave the correction at its default (zero).
+  AvoidanceConfig conservative;
+  AvoidanceConfig literal = conservative;
+  literal.correction = CorrectionForm::kLiteral;
+  literal.miss_form = MissForm::kCrossProduct;
+  const AvoidanceConfig point = PointConfig(2.0);
+  const OwnInput own{IVec3::Around({0, 18, 0}, 1.5), 2.5};
+  int conflicts = 0, head_ons = 0;
+  for (const AvoidanceConfig& c : {conservative, literal, point}) {
+    for (double x : {-20.0, -3.0, 0.0, 0.5, 4.0, 12.0}) {
+      for (double y : {8.0, 60.0, 150.0}) {
+        const ObstacleInput ob{IVec3::Around({x, y, 1.0}, 1.5), IVec3::Around({0.5, -36, 0}, 2.0), Interval(2.4, 2.6)};
+        const AvoidanceResult full = EvaluateObstacle(ob, own, c, EvaluationScope::kFull);
+        const AvoidanceResult cls = EvaluateObstacle(ob, own, c, EvaluationScope::kClassification);
+        EXPECT_EQ(cls.tau_s.lo(), full.tau_s.lo());
+        EXPECT_EQ(cls.tau_s.hi(), full.tau_s.hi());
+        EXPECT_EQ(cls.r_safe_m.hi(), full.r_safe_m.hi());
+        EXPECT_EQ(cls.r_res_m.lo(), full.r_res_m.lo());
+        EXPECT_EQ(cls.r_res_m.hi(), full.r_res_m.hi());
+        EXPECT_EQ(cls.threat, full.threat);
+        EXPECT_EQ(cls.conflict, full.conflict);
+        EXPECT_EQ(cls.head_on, full.head_on);
+        EXPECT_EQ(cls.correction_m.Mid().norm(), 0.0);
+        EXPECT_EQ(cls.avoidance_m.Mid().norm(), 0.0);
+        conflicts += full.conflict;
+        head_ons += full.head_on;
+      }
+    }
+  }
+  EXPECT_GT(conflicts, 10);
+  EXPECT_GT(head_ons, 2);
+}
+
 }  // namespace
 }  // namespace uavsim::core

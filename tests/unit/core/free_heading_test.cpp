@@ -2,6 +2,7 @@
 // overlapping cones, a fully blocked heading set, a head-on inside a ring,
 // the interval inflation and the reciprocal share.
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -293,6 +294,116 @@ TEST(ChooseFreeHeading, SymmetricHeadOnPairBothGoToTheirOwnRight) {
   EXPECT_LT(ra.yaw_rad, 0.0);                   // east-bound turns south (its right)
   EXPECT_LT(WrapAngle(rb.yaw_rad - kPi), 0.0);  // west-bound turns north (its right)
   EXPECT_EQ(ra.path_angle_rad, 0.0);
+}
+
+// The plain scan ChooseFreeHeading is an optimisation of (its algorithm
+// before the step-cost work of issue 12): every candidate in grid order, its
+// margin over every obstacle, the cheapest free one, else the largest
+// margin. The optimised scans must give the same command bit for bit.
+FreeHeadingResult ReferenceChoice(const std::vector<ConeObstacle>& obs, const std::vector<CandidateOffset>& grid,
+                                  const Eigen::Vector3d& own, double speed, double pref_yaw, double pref_el,
+                                  const AvoidanceConfig& c, const TurnLimits& limits) {
+  FreeHeadingResult r;
+  r.yaw_rad = pref_yaw;
+  r.path_angle_rad = pref_el;
+  if (obs.empty()) return r;
+  const bool lagged = c.turn_model == TurnModel::kAccelLimited;
+  const double own_yaw = std::atan2(own.y(), own.x());
+  const double own_el = std::atan2(own.z(), std::hypot(own.x(), own.y()));
+  const auto lag_for = [&](double yaw, double el) {
+    if (!lagged || own.norm() < 1e-9) return 0.0;
+    const double dy = std::fabs(WrapAngle(yaw - own_yaw)), de = std::fabs(el - own_el);
+    return std::max(std::sqrt(dy / limits.yaw_accel_radps2), std::sqrt(de / limits.pitch_accel_radps2));
+  };
+  const auto margin = [&](const Eigen::Vector3d& v, double lag) {
+    double m = kInf;
+    for (const ConeObstacle& o : obs) m = std::min(m, ConflictMarginWithLag(o, own, v, lag, c.cone_horizon_s));
+    return m;
+  };
+  const double wv = c.vertical_cost_weight, wt = c.turn_cost_weight;
+  const double pm = margin(speed * FlightDirection(pref_el, pref_yaw), lag_for(pref_yaw, pref_el));
+  r.worst_margin_m = pm;
+  if (pm > 0.0) return r;
+  r.preferred_free = false;
+  struct Cand {
+    double yaw, el, cost, m;
+  };
+  std::vector<Cand> all;
+  for (const CandidateOffset& k : grid) {
+    const double el = pref_el + k.elevation_rad;
+    if (std::fabs(el) > c.max_elevation_rad + 1e-9 && k.elevation_rad != 0.0) continue;
+    const double yaw = WrapAngle(pref_yaw + k.heading_rad);
+    const double cost = std::fabs(k.heading_rad) + wv * std::fabs(k.elevation_rad) +
+                        wt * (std::fabs(WrapAngle(yaw - own_yaw)) + wv * std::fabs(el - own_el));
+    all.push_back({yaw, el, cost, margin(speed * FlightDirection(el, yaw), lag_for(yaw, el))});
+  }
+  double best_cost = kInf;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const bool preferred = grid[i].heading_rad == 0.0 && grid[i].elevation_rad == 0.0;
+    if (!preferred && all[i].m > 0.0 && all[i].cost < best_cost) {
+      best_cost = all[i].cost;
+      r.yaw_rad = all[i].yaw;
+      r.path_angle_rad = all[i].el;
+      r.worst_margin_m = all[i].m;
+    }
+  }
+  if (best_cost < kInf) return r;
+  r.blocked = true;
+  double best = -kInf;
+  for (const Cand& k : all) {
+    if (k.m > best + 1e-9 || (k.m >= best - 1e-9 && k.cost < best_cost)) {
+      best = std::max(best, k.m);
+      best_cost = k.cost;
+      r.yaw_rad = k.yaw;
+      r.path_angle_rad = k.el;
+      r.worst_margin_m = k.m;
+    }
+  }
+  return r;
+}
+
+TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
+  // Random swarms around the agent (1 to 40 obstacles, some inside their
+  // safe spheres), both turn models, both responsibilities, a climbing way-point:
+  // free, avoiding and fully blocked cases all occur.
+  std::uint64_t state = 12345;
+  const auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int free = 0, avoiding = 0, blocked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    AvoidanceConfig c;
+    if (trial % 3 == 1) c.turn_model = TurnModel::kInstant;
+    if (trial % 5 == 2) c.responsibility = Responsibility::kFull;
+    const auto g = MakeCandidateGrid(c);
+    const int n = 1 + trial % 40;
+    const double spread = trial % 2 ? 60.0 : 200.0;
+    std::vector<ConeObstacle> obs;
+    for (int i = 0; i < n; ++i) {
+      ConeObstacle o = Obstacle({uniform(-spread, spread), uniform(-spread, spread), uniform(-20, 20)},
+                                18.0 * FlightDirection(uniform(-0.3, 0.3), uniform(-kPi, kPi)));
+      o.position_radius_m = uniform(0.5, 2.5);
+      o.velocity_radius_mps = uniform(0.0, 8.0);
+      if (c.responsibility == Responsibility::kReciprocal) o.share = uniform(0.3, 0.7);
+      obs.push_back(o);
+    }
+    const Eigen::Vector3d own = 18.0 * FlightDirection(uniform(-0.3, 0.3), uniform(-kPi, kPi));
+    const double pref_yaw = uniform(-kPi, kPi), pref_el = uniform(-0.2, 0.2);
+    const TurnLimits limits;
+    const auto got = ChooseFreeHeading(obs, g, own, 18, pref_yaw, pref_el, c, limits);
+    const auto want = ReferenceChoice(obs, g, own, 18, pref_yaw, pref_el, c, limits);
+    ASSERT_EQ(got.preferred_free, want.preferred_free) << "trial " << trial;
+    ASSERT_EQ(got.blocked, want.blocked) << "trial " << trial;
+    EXPECT_EQ(got.yaw_rad, want.yaw_rad) << "trial " << trial;
+    EXPECT_EQ(got.path_angle_rad, want.path_angle_rad) << "trial " << trial;
+    EXPECT_EQ(got.worst_margin_m, want.worst_margin_m) << "trial " << trial;
+    (got.preferred_free ? free : got.blocked ? blocked : avoiding)++;
+  }
+  // The trials cover every branch.
+  EXPECT_GT(free, 10);
+  EXPECT_GT(avoiding, 10);
+  EXPECT_GT(blocked, 10);
 }
 
 }  // namespace
