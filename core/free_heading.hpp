@@ -88,7 +88,7 @@ struct TurnLimits {
 
 struct FreeHeadingResult {
   bool preferred_free = true;  // the preferred direction conflicts with none
-  bool blocked = false;        // no candidate is free: the latest first conflict won
+  bool blocked = false;        // no candidate is free: the largest margin won
   double yaw_rad = 0.0;        // chosen direction
   double path_angle_rad = 0.0;
   double worst_margin_m = std::numeric_limits<double>::infinity();  // of the chosen (ConflictMargin)
