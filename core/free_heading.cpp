@@ -186,14 +186,6 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   if (obstacles.empty()) return r;
   const std::size_t n = obstacles.size();
 
-  // Nearest first, so a blocked candidate is usually found at once.
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const double da = obstacles[a].position_m.squaredNorm(), db = obstacles[b].position_m.squaredNorm();
-    return da != db ? da < db : a < b;
-  });
-
   const bool lagged = config.turn_model == TurnModel::kAccelLimited;
   const double own_speed = own_velocity_mps.norm();
   const double own_yaw = std::atan2(own_velocity_mps.y(), own_velocity_mps.x());
@@ -208,6 +200,27 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   };
   const double wv = config.vertical_cost_weight;
   const double wt = config.turn_cost_weight;
+  const Eigen::Vector3d preferred = speed_mps * FlightDirection(preferred_path_angle_rad, preferred_yaw_rad);
+  const double preferred_lag =
+      lag_for(std::fabs(Wrap(preferred_yaw_rad - own_yaw)), std::fabs(preferred_path_angle_rad - own_el));
+  double preferred_margin = kInf;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = ConflictMarginWithLag(obstacles[i], own_velocity_mps, preferred, preferred_lag, horizon);
+    if (m <= 0.0) r.blocking.push_back(i);
+    preferred_margin = std::min(preferred_margin, m);
+  }
+  r.worst_margin_m = preferred_margin;
+  if (r.blocking.empty()) return r;
+  r.preferred_free = false;
+
+  // Nearest first, so a blocked candidate is usually found at once.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const double da = obstacles[a].position_m.squaredNorm(), db = obstacles[b].position_m.squaredNorm();
+    return da != db ? da < db : a < b;
+  });
+
   // Per obstacle, once per step: the margin's set-up at the current
   // velocity, which every candidate flies for its turn lag.
   std::vector<MarginSetup> before(n);
@@ -231,22 +244,8 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag;
     return std::min(m1, ConflictMargin(later, own_velocity_mps, v, horizon - lag));
   };
-  const auto never = [](double) { return false; };
   const auto blocks = [](double m) { return m <= 0.0; };
   bool partial = false;
-  const Eigen::Vector3d preferred = speed_mps * FlightDirection(preferred_path_angle_rad, preferred_yaw_rad);
-  const double preferred_lag =
-      lag_for(std::fabs(Wrap(preferred_yaw_rad - own_yaw)), std::fabs(preferred_path_angle_rad - own_el));
-  double preferred_margin = kInf;
-  for (std::size_t i : order) {
-    const double m = lag_margin(i, preferred, preferred_lag, never, partial);
-    if (m <= 0.0) r.blocking.push_back(i);
-    preferred_margin = std::min(preferred_margin, m);
-  }
-  std::sort(r.blocking.begin(), r.blocking.end());
-  r.worst_margin_m = preferred_margin;
-  if (r.blocking.empty()) return r;
-  r.preferred_free = false;
 
   const double max_el = config.max_elevation_rad;
   const auto valid = [&](const CandidateOffset& c) {
