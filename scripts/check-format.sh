@@ -13,13 +13,21 @@ fi
 cd "$src" || exit 1
 files=$(find agent bench cli core dds loader monitor record tests world \
   -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.c' \) 2>/dev/null | sort)
+# One clang-format for every file (a process per file took minutes on a
+# loaded machine); -Werror makes each difference an error naming its file.
+out=$(echo "$files" | xargs "$fmt" --style=file --dry-run -Werror 2>&1)
+status=$?
+bad_files=$(echo "$out" | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' | sort -u)
 bad=0
-for f in $files; do
-  if ! "$fmt" --style=file --dry-run -Werror "$f" >/dev/null 2>&1; then
-    echo "not formatted: $f (run: $fmt -i $f)"
-    bad=$((bad + 1))
-  fi
+for f in $bad_files; do
+  echo "not formatted: $f (run: $fmt -i $f)"
+  bad=$((bad + 1))
 done
+if [ "$status" -ne 0 ] && [ "$bad" -eq 0 ]; then
+  echo "$fmt failed (exit $status) without naming an unformatted file:" >&2
+  echo "$out" | head -20 >&2
+  exit 1
+fi
 n=$(echo "$files" | wc -w)
 if [ "$bad" -ne 0 ]; then
   echo "$bad of $n files differ from .clang-format"
