@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <mutex>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -29,7 +30,13 @@ std::shared_ptr<spdlog::logger> MakeLogger(const std::string& name, const std::s
   return logger;
 }
 
-StopSignal::StopSignal(Wakeup& wakeup) {
+namespace {
+std::mutex stop_target_mutex;
+Wakeup* stop_target = nullptr;  // guarded by stop_target_mutex
+std::once_flag stop_thread_once;
+}  // namespace
+
+StopSignal::StopSignal(Wakeup& wakeup) : wakeup_(&wakeup) {
   // If the launcher dies, its children must not outlive it.
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   sigset_t set;
@@ -38,13 +45,25 @@ StopSignal::StopSignal(Wakeup& wakeup) {
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  std::thread([set, &wakeup]() {
-    int sig = 0;
-    if (sigwait(&set, &sig) == 0) {
-      signal_.store(sig);
-      wakeup.Notify();
-    }
-  }).detach();
+  {
+    std::lock_guard<std::mutex> lock(stop_target_mutex);
+    stop_target = wakeup_;
+  }
+  std::call_once(stop_thread_once, [set]() {
+    std::thread([set]() {
+      int sig = 0;
+      if (sigwait(&set, &sig) == 0) {
+        signal_.store(sig);
+        std::lock_guard<std::mutex> lock(stop_target_mutex);
+        if (stop_target != nullptr) stop_target->Notify();
+      }
+    }).detach();
+  });
+}
+
+StopSignal::~StopSignal() {
+  std::lock_guard<std::mutex> lock(stop_target_mutex);
+  if (stop_target == wakeup_) stop_target = nullptr;
 }
 
 std::string HostName() {

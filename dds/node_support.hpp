@@ -23,14 +23,21 @@ std::shared_ptr<spdlog::logger> MakeLogger(const std::string& name, const std::s
 // participant so DDS threads inherit the mask) and received by a helper
 // thread, which sets the flag and notifies `wakeup`. Also asks the kernel to
 // send SIGTERM when the parent dies (no orphans if the launcher is killed).
+// The helper thread lives as long as the process; it notifies the Wakeup of
+// the newest StopSignal alive, and none once that one is destroyed (a
+// signal that comes while a node shuts down never reaches a freed Wakeup).
 class StopSignal {
  public:
   explicit StopSignal(Wakeup& wakeup);
+  ~StopSignal();
+  StopSignal(const StopSignal&) = delete;
+  StopSignal& operator=(const StopSignal&) = delete;
   bool requested() const { return signal_.load() != 0; }
   int signal() const { return signal_.load(); }
 
  private:
   static std::atomic<int> signal_;
+  Wakeup* wakeup_;
 };
 
 std::string HostName();
