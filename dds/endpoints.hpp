@@ -83,6 +83,11 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     if (participant.lossy()) {
       qos.data_sharing().off();
       ScaleLiveliness(qos.liveliness(), participant.loss_scale());
+      // The profiles' nack suppression (30 ms on ticks and states) saves a
+      // wake-up per write, and costs a repair round (a NACK inside it is
+      // ignored until the next heartbeat). Under loss repairs come first:
+      // every NACK is answered at once, as before that setting.
+      qos.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 0);
     }
     writer_ = CheckCreated(participant.publisher()->create_datawriter(t, qos, this, StatusMask::all()),
                            "create_datawriter(" + TopicName(topic) + ")");

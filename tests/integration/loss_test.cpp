@@ -48,7 +48,7 @@ void LossyRun(const std::string& name, int percent, int domain) {
   ASSERT_TRUE(reader.Run(id).outcome);
   EXPECT_EQ(reader.Run(id).outcome->state_hash, Hex(reference.outcome.state_hash));
   EXPECT_EQ(reader.HashOfStates(id), reference.outcome.state_hash);
-  EXPECT_TRUE(reader.Gaps(id).empty());
+  EXPECT_TRUE(reader.Gaps(id).empty()) << "monitor:\n" << nodes.StderrOf(monitor);
   EXPECT_EQ(static_cast<long>(reader.Separations(id).size()), separation_rows);
 }
 
