@@ -44,119 +44,45 @@ AgentNode::AgentNode(AgentOptions options)
   }
   dds::Participant& p = node_.participant();
   dds::Wakeup* w = &node_.wakeup();
+  // Readers first: by the time the world sees our join, they exist.
+  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
+  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w);
   // No state reader until a peer-to-peer run needs one: with hub delivery
   // every state sample would still be delivered to it (N^2 a step).
   state_writer_ = std::make_unique<dds::StateWriter>(p, dds::kStateTopic, w);
   join_writer_ = std::make_unique<dds::JoinWriter>(p, dds::kJoinTopic, w);
-  // Readers before the join (published by Run()): by the time the world sees
-  // it, they exist. The tick reader last: its listener uses everything above.
-  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
-  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w, [this] {
-    OnTickData();
-    return true;
-  });
 }
 
-AgentNode::~AgentNode() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    closed_ = true;
-  }
-  tick_reader_.reset();  // no listener call after this
-}
+AgentNode::~AgentNode() = default;
 
 int AgentNode::Run() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
-    log().info("joined domain {} as {}", options_.node.domain_id, node_.instance_id());
-  }
-  for (;;) {
+  node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
+  log().info("joined domain {} as {}", options_.node.domain_id, node_.instance_id());
+  while (!shutdown_) {
     if (node_.stop().requested()) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      closed_ = true;
       log().info("signal {}: exiting", node_.stop().signal());
       return dds::kExitOk;
     }
-    // Ticks the listener has not taken (it normally takes every one).
-    const std::vector<TickSample> ticks = TakeTicks();
-    bool create_state_reader = false;
-    std::chrono::milliseconds wait{100};
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (listener_error_) std::rethrow_exception(listener_error_);
-      HandleAssigns();
-      HandleTicks(ticks);
-      HandleStates();
-      MaybePublishInitial();
-      MaybeStep();
-      if (shutdown_) {
-        closed_ = true;
-        break;
-      }
-      if (auto rc = CheckWorld()) {
-        closed_ = true;
-        return *rc;
-      }
-      // A peer-to-peer run needs a state reader, created below without
-      // mutex_ (creating a reader takes Fast DDS's receive locks, which a
-      // listener holds while it waits for mutex_). Before state 0 is
-      // published (MaybePublishInitial waits for it and for every reader of
-      // the run to match our writer, the peers' included); TRANSIENT_LOCAL
-      // hands it the peers' states 0 that came before.
-      create_state_reader = run_ && !run_->hub && !state_reader_;
-      wait = std::chrono::milliseconds(run_ ? 100 : 250);
-      // Wake on an assignment, a match change, a shutdown command, or once the
-      // states the pending tick needs can all be there (peer-to-peer); at the
-      // latest for the deadline checks. Hub steps happen in the listener.
-      if (state_reader_) {
-        const std::uint64_t needed = StatesNeeded();
-        state_reader_->WakeWhenUnread(needed);
-        if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
-      }
+    HandleAssigns();
+    HandleTicks();
+    HandleStates();
+    MaybePublishInitial();
+    MaybeStep();
+    if (shutdown_) break;
+    if (auto rc = CheckWorld()) return *rc;
+    // Wake on a tick, an assignment, a match change, or once the states the
+    // pending tick needs can all be there; at the latest for the deadline checks.
+    if (state_reader_) {
+      const std::uint64_t needed = StatesNeeded();
+      state_reader_->WakeWhenUnread(needed);
+      if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
     }
-    if (create_state_reader) {
-      // Only the main thread uses state_reader_.
-      state_reader_ = std::make_unique<dds::StateReader>(node_.participant(), dds::kStateTopic, &node_.wakeup());
-      continue;
-    }
-    node_.wakeup().WaitFor(wait);
+    node_.wakeup().WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states.
   const bool acked = state_writer_->WaitForAcknowledgments(options_.world_timeout_s);
-  std::lock_guard<std::mutex> lock(mutex_);
   log().info("shutdown command: exiting{}", acked ? "" : " (states not acknowledged by every reader)");
   return dds::kExitOk;
-}
-
-std::vector<AgentNode::TickSample> AgentNode::TakeTicks() {
-  std::vector<TickSample> ticks;
-  tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) {
-    ticks.push_back({t, dds::PrefixOf(info.publication_handle)});
-  });
-  return ticks;
-}
-
-void AgentNode::OnTickData() {
-  const std::vector<TickSample> ticks = TakeTicks();
-  if (ticks.empty()) return;
-  bool wake = false;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (closed_) return;
-    try {
-      HandleTicks(ticks);
-      MaybeStep();
-      // The main thread acts on a shutdown command, an ended run, and a
-      // peer-to-peer tick still waiting for states.
-      wake = shutdown_ || !run_ || run_->pending.has_value();
-    } catch (...) {
-      // Nothing may escape into Fast DDS: Run() rethrows it.
-      listener_error_ = std::current_exception();
-      wake = true;
-    }
-  }
-  if (wake) node_.wakeup().Notify();
 }
 
 std::uint64_t AgentNode::StatesNeeded() const {
@@ -202,6 +128,12 @@ void AgentNode::HandleAssigns() {
       return;
     }
     r.hub = a.delivery() != wire::DELIVERY_P2P;
+    if (!r.hub && !state_reader_) {
+      // Created before state 0 is published (MaybePublishInitial waits for
+      // every reader of the run to match our writer, the peers' included);
+      // TRANSIENT_LOCAL hands it the peers' states 0 that came before.
+      state_reader_ = std::make_unique<dds::StateReader>(node_.participant(), dds::kStateTopic, &node_.wakeup());
+    }
     r.assigned_at = Clock::now();
     world_.Pin(dds::PrefixOf(info.publication_handle));
     world_.RunStarted(r.assigned_at);
@@ -214,7 +146,6 @@ void AgentNode::HandleAssigns() {
 
 void AgentNode::MaybePublishInitial() {
   if (!run_ || run_->published_initial) return;
-  if (!run_->hub && !state_reader_) return;  // created by Run() first
   // State 0 is our "ready": hold it until the state reader of every
   // participant the assignment names (world, monitors, peers with
   // peer-to-peer delivery) has matched our writer, bounded. By identity: a
@@ -232,17 +163,16 @@ void AgentNode::MaybePublishInitial() {
   world_.RestartTimer(Clock::now());
 }
 
-void AgentNode::HandleTicks(const std::vector<TickSample>& ticks) {
-  for (const TickSample& sample : ticks) {
-    const wire::Tick& t = sample.tick;
+void AgentNode::HandleTicks() {
+  tick_reader_->TakeAll([&](const wire::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) {
     // Ticks come from the world that assigned us (any world before that).
-    const std::string& source = sample.source;
+    const std::string source = dds::PrefixOf(info.publication_handle);
     const bool from_world = world_.FromWorld(source);
     if (t.command() == wire::TICK_SHUTDOWN && from_world) {
       shutdown_ = true;
-      continue;
+      return;
     }
-    if (!run_) continue;  // between runs: a late tick of a finished run
+    if (!run_) return;  // between runs: a late tick of a finished run
     const std::uint32_t n = static_cast<std::uint32_t>(run_->scenario.agents.size());
     std::optional<dds::Reject> bad = dds::CheckTick(t, run_->run_id, n);
     if (!bad && !from_world) bad = dds::Reject::kForeignWriter;
@@ -253,20 +183,20 @@ void AgentNode::HandleTicks(const std::vector<TickSample>& ticks) {
     }
     if (bad) {
       node_.Reject(run_->rejects, *bad, source, "tick");
-      continue;
+      return;
     }
     world_.Ticked(Clock::now());
     if (t.command() == wire::TICK_END) {
       EndRun("end of run");
-      continue;
+      return;
     }
-    if (!run_->own.IsActive()) continue;  // we left the run; the others go on
+    if (!run_->own.IsActive()) return;  // we left the run; the others go on
     if (t.step() != run_->own_step) {
       run_->rejects.Count(t.step() < run_->own_step ? dds::Reject::kStaleStep : dds::Reject::kFutureStep);
-      continue;
+      return;
     }
     run_->pending = t;
-  }
+  });
 }
 
 void AgentNode::HandleStates() {
@@ -338,13 +268,6 @@ void AgentNode::MaybeStep() {
   r.own_step = k + 1;
   ++r.steps_done;
   state_writer_->Write(dds::ToWire(r.own, r.run_id, r.own_step, compute_s, &out.decision));
-  // The world's silence is counted from here: our own step and write (which
-  // can block, e.g. on a shared-memory port a killed process left locked)
-  // are not time the world kept us waiting. The watchdog check runs on the
-  // main thread, which waits for mutex_ meanwhile: stamped only at the tick,
-  // a write blocked for 3 s read as a silent world (all live agents left a
-  // 32-agent run under load, swarm_dds_kill_under_load).
-  world_.RestartTimer(Clock::now());
   r.pending.reset();
   r.states.erase(r.states.begin(), r.states.upper_bound(k));
 }

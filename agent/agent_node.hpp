@@ -5,12 +5,7 @@
 // positions at k, core::SensedSnapshot); with peer-to-peer delivery waits
 // until it holds state k of every agent in the tick's active set from
 // uavsim/state (the reader exists only once a peer-to-peer run came). Then
-// runs core::AgentController::Step and publishes state k+1. The tick is
-// taken and the step run and published on the DDS receive thread that
-// delivered the tick (the tick reader's listener), not handed to the main
-// thread: a thread hop less per agent and step. The main thread does the
-// start-up (assignment, state 0), the peer-to-peer states, the world
-// watchdog and the shutdown; one mutex guards the run state. Serves runs one
+// runs core::AgentController::Step and publishes state k+1. Serves runs one
 // after another until told to shut down. Exits by itself when the world is
 // gone: no tick for the adaptive deadline (core::LossDeadline over the tick
 // intervals, world_timeout_s while fast) or the world's tick writer lost.
@@ -18,10 +13,8 @@
 
 #include <chrono>
 #include <cstdint>
-#include <exception>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -76,19 +69,8 @@ class AgentNode {
     std::uint64_t steps_done = 0;
   };
 
-  struct TickSample {
-    wire::Tick tick;
-    std::string source;  // the writer's participant prefix
-  };
-  // Takes the ticks there are (any thread, without mutex_: the receive
-  // thread holds the reader's lock, then mutex_; never the other way round).
-  std::vector<TickSample> TakeTicks();
-  // The tick reader's listener (a DDS receive thread): takes the ticks,
-  // then with mutex_ handles them and steps if it can.
-  void OnTickData();
-  // The members below (HandleAssigns .. CheckWorld) run with mutex_ held.
   void HandleAssigns();
-  void HandleTicks(const std::vector<TickSample>& ticks);
+  void HandleTicks();
   void HandleStates();
   void MaybePublishInitial();
   void MaybeStep();
@@ -100,10 +82,6 @@ class AgentNode {
   spdlog::logger& log() { return node_.log(); }
 
   AgentOptions options_;
-  // Guards run_, served_runs_, shutdown_, closed_, listener_error_, world_,
-  // the logger's name and the state and join writes. Lock order: a reader's
-  // own lock (held by its listener), then mutex_.
-  std::mutex mutex_;
   dds::Node node_;
   dds::WorldWatchdog world_;
   std::unique_ptr<dds::JoinWriter> join_writer_;
@@ -114,8 +92,6 @@ class AgentNode {
   std::optional<RunState> run_;
   std::set<std::uint64_t> served_runs_;
   bool shutdown_ = false;
-  bool closed_ = false;                // Run() is over: the listener ignores ticks
-  std::exception_ptr listener_error_;  // thrown on the receive thread, rethrown by Run()
 };
 
 }  // namespace uavsim::agent

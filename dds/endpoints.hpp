@@ -2,17 +2,10 @@
 // topic's XML profiles ("uavsim.<topic>.writer/reader"). Each keeps the set of
 // matched remote endpoints (by participant GUID prefix) and, for readers, the
 // writers' liveliness, and pokes a shared Wakeup on every change or sample so
-// the owner's main loop can wait instead of polling. A reader may instead
-// hand its samples to an `on_data` hook that runs on the DDS receive thread
-// (on_data_available): the lockstep takes a tick or a state and acts on it
-// there, without waking another thread. A hook that returns false left the
-// samples alone: the Wakeup rule below applies to them. The hook is called with the Fast DDS
-// reader's own (recursive) mutex held: it may TakeAll, and any lock it takes
-// must never be held by a thread that then takes from this reader.
+// the owner's main loop can wait instead of polling.
 #pragma once
 
 #include <atomic>
-#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -83,11 +76,6 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     if (participant.lossy()) {
       qos.data_sharing().off();
       ScaleLiveliness(qos.liveliness(), participant.loss_scale());
-      // The profiles' nack suppression (30 ms on ticks and states) saves a
-      // wake-up per write, and costs a repair round (a NACK inside it is
-      // ignored until the next heartbeat). Under loss repairs come first:
-      // every NACK is answered at once, as before that setting.
-      qos.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 0);
     }
     writer_ = CheckCreated(participant.publisher()->create_datawriter(t, qos, this, StatusMask::all()),
                            "create_datawriter(" + TopicName(topic) + ")");
@@ -141,9 +129,8 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
 template <typename T, typename PubSubType>
 class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  Reader(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr,
-         std::function<bool()> on_data = {})
-      : participant_(participant), topic_(topic), wakeup_(wakeup), on_data_(std::move(on_data)) {
+  Reader(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr)
+      : participant_(participant), topic_(topic), wakeup_(wakeup) {
     using namespace eprosima::fastdds::dds;
     Topic* t = participant.GetTopic(topic, TypeSupport(new SafePubSubType<PubSubType>()));
     DataReaderQos qos;
@@ -177,15 +164,14 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   std::size_t TakeAll(OnSample&& on_sample, OnInstance&& on_instance) {
     using eprosima::fastrtps::types::ReturnCode_t;
     std::size_t n = 0;
-    T sample;  // per call: the receive thread (on_data) and the owner may take at once
     for (;;) {
       eprosima::fastdds::dds::SampleInfo info;
-      const ReturnCode_t rc = reader_->take_next_sample(&sample, &info);
+      const ReturnCode_t rc = reader_->take_next_sample(&scratch_, &info);
       if (rc == ReturnCode_t::RETCODE_NO_DATA) break;
       CheckRc(rc, "take_next_sample(" + TopicName(topic_) + ")");
       if (info.valid_data) {
         ++n;
-        on_sample(static_cast<const T&>(sample), info);
+        on_sample(static_cast<const T&>(scratch_), info);
       } else {
         on_instance(info);
       }
@@ -215,7 +201,6 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   std::uint64_t unread() const { return reader_->get_unread_count(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
-    if (on_data_ && on_data_()) return;
     const std::uint64_t t = wake_threshold_.load();
     if (wakeup_ && (t <= 1 || (t != kNeverWake && r->get_unread_count() >= t))) wakeup_->Notify();
   }
@@ -242,8 +227,8 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   Participant& participant_;
   std::string topic_;
   Wakeup* wakeup_;
-  const std::function<bool()> on_data_;  // set once, before the reader exists
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  T scratch_;
   MatchSet matched_;
   MatchSet not_alive_;
   std::atomic<int> alive_{0};

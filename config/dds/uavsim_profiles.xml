@@ -168,9 +168,8 @@
 
     <!-- tick: world -> all. Lockstep means at most one tick is in flight for
          the agents, but the monitor may fall behind a fast run: depth 256
-         lets the 0.1 s heartbeat repair a lost delivery to it. The writer
-         offers a 1 s liveliness (other vendors' readers may ask for it); our
-         readers do not track it (see uavsim.tick.reader). -->
+         lets the 0.1 s heartbeat repair a lost delivery to it. The 1 s
+         writer liveliness lets agents notice a killed world quickly. -->
     <data_writer profile_name="uavsim.tick.writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
@@ -190,8 +189,6 @@
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
-        <!-- See the state writer's nackSupressionDuration. -->
-        <nackSupressionDuration><sec>0</sec><nanosec>30000000</nanosec></nackSupressionDuration>
       </times>
     </data_writer>
     <data_reader profile_name="uavsim.tick.reader">
@@ -201,15 +198,10 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <!-- No liveliness requested (the default: infinite lease), although
-             the writer offers 1 s. A reader that tracks a writer's liveliness
-             re-arms its liveliness timer on every sample it receives (Fast DDS
-             2.9 LivelinessManager::assert_liveliness): one wake-up of the
-             event thread per tick in every agent and the monitor, the largest
-             share of their context switches once the nack-suppression wake-up
-             was gone (measured, docs/PERFORMANCE.md). A killed world is still
-             noticed: no tick for the adaptive deadline (3 s floor while fast,
-             dds::WorldWatchdog) or its participant's 5 s lease. -->
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+        </liveliness>
       </qos>
     </data_reader>
 
@@ -244,15 +236,6 @@
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
-        <!-- Every sample sent to a reliable reader is "underway" (a NACK for
-             it is ignored) until the nack-suppression timer fires. With the
-             default 0 s, each write re-arms that timer for an immediate
-             expiry: the writer's event thread wakes once per write (the
-             largest share of an agent's context switches, measured). 30 ms,
-             below the 100 ms heartbeat, keeps the timer running across
-             writes: no wake-up per sample, and a repair after a loss waits
-             at most one more heartbeat. -->
-        <nackSupressionDuration><sec>0</sec><nanosec>30000000</nanosec></nackSupressionDuration>
       </times>
     </data_writer>
     <data_reader profile_name="uavsim.state.reader">
