@@ -65,6 +65,21 @@ enum class TurnModel {
                   // the angular acceleration limit takes to reach half the
                   // change, sqrt(angle / accel), then the candidate
 };
+// A passing convention the two agents of a converging conflict share
+// (free-heading resolution): the rules of the air's "both turn right".
+enum class PassingRule {
+  kNone,              // either side
+  kCounterClockwise,  // the pair's relative motion circles counter-clockwise
+                      // seen from above (z of S x (v_b - v_a) > 0): both agents
+                      // of the pair compute the same sign, whatever the geometry
+};
+// How the free-heading resolution chooses when every candidate conflicts.
+enum class BlockedChoice {
+  kLeastIntrusion,     // the largest margin with the grown safe radius
+  kMidpointClearance,  // the largest margin without the velocity box's growth
+                       // (the position box kept): the nearest conflict decides,
+                       // not the box's far-future growth
+};
 // Way-point guidance near the way-point (ALGORITHM.md §6).
 enum class WaypointCapture {
   kPd,          // Eq. 17 on the heading error everywhere (paper)
@@ -129,6 +144,19 @@ struct AvoidanceConfig {
   // angle changes count vertical_cost_weight times a heading change.
   double turn_cost_weight = 1.0;
   double vertical_cost_weight = 1.0;
+  // Passing convention for the obstacles that block the way-point direction,
+  // converge, and fly at least passing_rule_angle_rad away from the agent's
+  // direction (0: every one; 3 pi / 4: near head-on): a free candidate that
+  // breaks it costs passing_rule_cost_rad more; when every candidate
+  // conflicts, it loses passing_rule_margin_m of its margin (1e6: every
+  // candidate that keeps the convention wins over it). Off in every preset:
+  // on ring_16 no setting tried collided less than the default over 300
+  // seeds (docs/RESULTS.md).
+  PassingRule passing_rule = PassingRule::kNone;
+  double passing_rule_cost_rad = 0.0;
+  double passing_rule_angle_rad = 0.0;
+  double passing_rule_margin_m = 1e6;
+  BlockedChoice blocked_choice = BlockedChoice::kLeastIntrusion;
   // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
   double orca_horizon_s = 10.0;
 };
@@ -198,5 +226,7 @@ const char* ToString(MultiObstacleResolution r);
 const char* ToString(Responsibility r);
 const char* ToString(WaypointCapture w);
 const char* ToString(TurnModel t);
+const char* ToString(PassingRule p);
+const char* ToString(BlockedChoice b);
 
 }  // namespace uavsim::core

@@ -213,6 +213,29 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   if (r.blocking.empty()) return r;
   r.preferred_free = false;
 
+  // The passing convention's obstacles: those blocking the preferred
+  // direction that converge at the current velocity. A candidate breaks the
+  // convention if, flown against one of them, the pair's relative motion
+  // circles clockwise (both agents of the pair see the same sign).
+  std::vector<std::size_t> ruled;
+  if (config.passing_rule == PassingRule::kCounterClockwise) {
+    for (std::size_t i : r.blocking) {
+      const ConeObstacle& o = obstacles[i];
+      const double vv = o.velocity_mps.norm() * own_velocity_mps.norm();
+      const bool head_on =
+          vv > 0.0 && o.velocity_mps.dot(own_velocity_mps) <= std::cos(config.passing_rule_angle_rad) * vv;
+      if (head_on && o.position_m.dot(o.velocity_mps - own_velocity_mps) < 0.0) ruled.push_back(i);
+    }
+  }
+  const auto breaks_rule = [&](const Eigen::Vector3d& v) {
+    for (std::size_t i : ruled) {
+      const ConeObstacle& o = obstacles[i];
+      const Eigen::Vector3d u = o.velocity_mps - EffectiveVelocity(o, own_velocity_mps, v);
+      if (o.position_m.x() * u.y() - o.position_m.y() * u.x() < 0.0) return true;
+    }
+    return false;
+  };
+
   // Nearest first, so a blocked candidate is usually found at once.
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
@@ -228,8 +251,9 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   // ConflictMarginWithLag of velocity v against obstacle i, but if the part
   // before the turn already `loses` (a test of it) that part alone: then
   // an upper bound of the margin, and `partial` says so.
+  const std::vector<ConeObstacle>* margin_cones = &obstacles;  // what lag_margin measures against
   const auto lag_margin = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s, const auto& loses, bool& partial) {
-    const ConeObstacle& o = obstacles[i];
+    const ConeObstacle& o = (*margin_cones)[i];
     partial = false;
     if (!(lag_s > 0.0)) return ConflictMargin(o, own_velocity_mps, v, horizon);
     const double lag = std::min(lag_s, horizon);
@@ -276,6 +300,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     bool complete = false;
     double yaw_rad = 0.0, path_angle_rad = 0.0, cost = 0.0, lag_s = 0.0;
     double margin_bound_m = std::numeric_limits<double>::infinity();
+    bool breaks_rule = false;  // breaks the passing convention
     Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   };
   std::vector<Evaluated> cand;  // in grid order
@@ -292,6 +317,8 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const Trig& ty = trig(yaw_trig, c.heading_slot, e.yaw_rad);
     const Trig& te = trig(el_trig, c.elevation_slot, e.path_angle_rad);
     e.velocity_mps = speed_mps * Eigen::Vector3d(te.cos * ty.cos, te.cos * ty.sin, te.sin);
+    e.breaks_rule = !ruled.empty() && breaks_rule(e.velocity_mps);
+    if (e.breaks_rule) e.cost += config.passing_rule_cost_rad;
     return e;
   };
   const auto pref_cost_of = [&](const CandidateOffset& c) {
@@ -317,6 +344,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const double cost = pref_cost + wt * (std::fabs(Wrap(yaw - own_yaw)) + wv * std::fabs(el - own_el));
     if (cost >= best_cost) continue;
     Evaluated& e = cand.emplace_back(evaluate(g, pref_cost));
+    const bool dearer = e.cost >= best_cost;  // the convention's cost: it cannot win
     double m = kInf;
     bool blocked = false;
     for (std::size_t j = 0; j < n; ++j) {
@@ -330,7 +358,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       }
     }
     e.margin_bound_m = m;
-    if (!blocked) {
+    if (!blocked && !dearer) {
       e.complete = true;
       best_cost = e.cost;
       best = cand.size() - 1;
@@ -349,6 +377,28 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   // has evaluated every valid candidate but the preferred: a candidate whose
   // bound from it is already below the best margin cannot win.
   r.blocked = true;
+  // Every margin is then an intrusion: a candidate that breaks the passing
+  // convention loses passing_rule_margin_m of its margin (with the default,
+  // 1e6 m, it loses to every candidate that keeps the convention).
+  const double rule_penalty_m = config.passing_rule_margin_m;
+  std::vector<ConeObstacle> ungrown;
+  if (config.blocked_choice == BlockedChoice::kMidpointClearance) {
+    // The margins without the velocity box's growth: scan 1's are no bounds
+    // of these, so every candidate is evaluated afresh.
+    ungrown = obstacles;
+    for (ConeObstacle& o : ungrown) o.velocity_radius_mps = 0.0;
+    margin_cones = &ungrown;
+    for (std::size_t i = 0; i < n; ++i) before[i] = SetUpMargin(ungrown[i], own_velocity_mps, own_velocity_mps);
+    for (Evaluated& e : cand) {
+      e.complete = false;
+      e.margin_bound_m = kInf;
+    }
+    preferred_margin = kInf;
+    for (std::size_t i = 0; i < n; ++i) {
+      preferred_margin = std::min(
+          preferred_margin, ConflictMarginWithLag(ungrown[i], own_velocity_mps, preferred, preferred_lag, horizon));
+    }
+  }
   double best_margin = -kInf;
   best_cost = kInf;
   std::size_t next = 0;  // into cand
@@ -369,24 +419,26 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       }
     }
     const Evaluated& e = *ep;
-    if (e.margin_bound_m < best_margin - kTie) continue;  // cannot win
+    const double pen = e.breaks_rule ? rule_penalty_m : 0.0;
+    if (e.margin_bound_m - pen < best_margin - kTie) continue;  // cannot win
     double m = e.margin_bound_m;
     if (!e.complete) {
       // The obstacle that ended the last such evaluation first: the minimum
       // does not depend on the order, and a loser is usually found at once.
       const double cut = best_margin - kTie;
-      const auto loses = [cut](double v) { return v < cut; };
+      const auto loses = [cut, pen](double v) { return v - pen < cut; };
       for (std::size_t j = 0; j < n; ++j) {
         m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, loses, partial));
-        if (m < cut) {  // cannot win
+        if (loses(m)) {  // cannot win
           std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
                       probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
           break;
         }
       }
     }
-    if (m > best_margin + kTie || (m >= best_margin - kTie && e.cost < best_cost)) {
-      best_margin = std::max(best_margin, m);
+    const double score = m - pen;
+    if (score > best_margin + kTie || (score >= best_margin - kTie && e.cost < best_cost)) {
+      best_margin = std::max(best_margin, score);
       best_cost = e.cost;
       r.yaw_rad = e.yaw_rad;
       r.path_angle_rad = e.path_angle_rad;

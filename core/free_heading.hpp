@@ -25,6 +25,12 @@
 // margin wins (the least intrusion, so the nearest and the earliest
 // conflicts weigh most: prioritised by [tau]); inside a safe sphere every
 // separating direction has the same margin and the cost decides.
+// Options (off in every preset; docs/RESULTS.md, issue 12's ring_16
+// bullet): a passing convention for converging obstacles that block the
+// way-point direction (PassingRule: the pair's relative motion circling
+// counter-clockwise, which both agents compute alike), and, when every
+// candidate is blocked, margins without the velocity box's growth
+// (BlockedChoice::kMidpointClearance).
 // Units: m, s, rad; ENU, agent-centred positions; yaw counter-clockwise.
 #pragma once
 

@@ -74,6 +74,12 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Choice("turn_model", &S::turn_model, {core::TurnModel::kInstant, core::TurnModel::kAccelLimited}),
       Real("turn_cost_weight", &S::turn_cost_weight, Range::kNonNegative),
       Real("vertical_cost_weight", &S::vertical_cost_weight, Range::kNonNegative),
+      Choice("passing_rule", &S::passing_rule, {core::PassingRule::kNone, core::PassingRule::kCounterClockwise}),
+      Real("passing_rule_cost_rad", &S::passing_rule_cost_rad, Range::kNonNegative),
+      Real("passing_rule_angle_rad", &S::passing_rule_angle_rad, Range::kNonNegative),
+      Real("passing_rule_margin_m", &S::passing_rule_margin_m, Range::kNonNegative),
+      Choice("blocked_choice", &S::blocked_choice,
+             {core::BlockedChoice::kLeastIntrusion, core::BlockedChoice::kMidpointClearance}),
       Real("orca_horizon_s", &S::orca_horizon_s, Range::kPositive),
   };
   return keys;

@@ -296,6 +296,105 @@ TEST(ChooseFreeHeading, SymmetricHeadOnPairBothGoToTheirOwnRight) {
   EXPECT_EQ(ra.path_angle_rad, 0.0);
 }
 
+// z of S x (v_b - v_a): > 0 if the pair's relative motion circles
+// counter-clockwise seen from above.
+double Circulation(const ConeObstacle& o, const Eigen::Vector3d& own) {
+  const Eigen::Vector3d u = o.velocity_mps - own;
+  return o.position_m.x() * u.y() - o.position_m.y() * u.x();
+}
+
+TEST(ChooseFreeHeading, PassingRuleMakesBothAgentsOfAHeadOnPairTurnRight) {
+  // A flies east, B west, B offset 1.5 m to A's right (so A to B's right):
+  // left is each one's shorter way round, and both take it (the mirror of
+  // "both turn right", a consistent pair too). With the counter-clockwise
+  // rule both turn right instead, each computing the same circulation sign:
+  // in the free scan (far, exact boxes, with a cost on breaking the rule)
+  // and when every candidate is blocked (near, a wide velocity box). The
+  // pair's circulation with both choices flown has the rule's sign.
+  for (const bool near : {false, true}) {
+    const double range = near ? 45.0 : 150.0, off = near ? 1.5 : 6.0;
+    ConeObstacle b = Obstacle({range, -off, 0}, -kEast);
+    ConeObstacle a = Obstacle({-range, off, 0}, kEast);
+    for (ConeObstacle* o : {&a, &b}) {
+      o->share = 0.5;
+      o->velocity_radius_mps = near ? 7.5 : 0.0;
+    }
+    for (const bool rule : {false, true}) {
+      AvoidanceConfig c;
+      c.vertical_cost_weight = 4.0;  // keep the pair level: the lateral side is the question
+      if (rule) {
+        c.passing_rule = PassingRule::kCounterClockwise;
+        c.passing_rule_cost_rad = kPi;
+        c.passing_rule_angle_rad = 0.75 * kPi;
+      }
+      const auto g = MakeCandidateGrid(c);
+      const auto ra = ChooseFreeHeading({b}, g, kEast, 18, 0.0, 0.0, c);
+      const auto rb = ChooseFreeHeading({a}, g, -kEast, 18, kPi, 0.0, c);
+      ASSERT_FALSE(ra.preferred_free);
+      ASSERT_FALSE(rb.preferred_free);
+      EXPECT_EQ(ra.blocked, near) << "near " << near << " rule " << rule;
+      EXPECT_EQ(rb.blocked, near) << "near " << near << " rule " << rule;
+      const double turn_a = ra.yaw_rad, turn_b = WrapAngle(rb.yaw_rad - kPi);
+      const Eigen::Vector3d va = 18.0 * FlightDirection(ra.path_angle_rad, ra.yaw_rad);
+      const Eigen::Vector3d vb = 18.0 * FlightDirection(rb.path_angle_rad, rb.yaw_rad);
+      // The pair's circulation with both agents flying their choices.
+      ConeObstacle b_flown = b;
+      b_flown.velocity_mps = vb;
+      const double la = Circulation(b_flown, va);
+      if (rule) {
+        EXPECT_LT(turn_a, 0.0) << "near " << near << ": east-bound turns south (its right)";
+        EXPECT_LT(turn_b, 0.0) << "near " << near << ": west-bound turns north (its right)";
+        EXPECT_GT(la, 0.0);
+      } else {
+        EXPECT_GT(turn_a, 0.0) << "near " << near << ": without the rule the shorter way, left";
+        EXPECT_GT(turn_b, 0.0) << "near " << near;
+        EXPECT_LT(la, 0.0);
+      }
+    }
+  }
+}
+
+TEST(ChooseFreeHeading, MidpointClearanceTakesTheLargestMarginWithoutTheVelocityBoxGrowth) {
+  // The fully blocked shell of FullyBlockedSetTakesTheLargestMargin, the
+  // velocity boxes of its obstacles 0-5 m/s wide: with
+  // BlockedChoice::kMidpointClearance the choice is the candidate whose worst
+  // margin without the velocity boxes' growth is largest (brute force over
+  // the grid), and the result reports that margin.
+  AvoidanceConfig c = FullResponsibility();
+  c.blocked_choice = BlockedChoice::kMidpointClearance;
+  const auto g = MakeCandidateGrid(c);
+  std::vector<ConeObstacle> obs;
+  for (int i = 0; i < 12; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      const Eigen::Vector3d dir = FlightDirection(0.5 * j, 2.0 * kPi * i / 12.0 + 0.1 * j);
+      obs.push_back(Obstacle(12.0 * dir, -6.0 * dir + Eigen::Vector3d(0.5 * i, 0, 0)));
+      obs.back().velocity_radius_mps = 0.4 * i + 0.3 * (j + 1);
+    }
+  }
+  const auto r = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
+  ASSERT_FALSE(r.preferred_free);
+  ASSERT_TRUE(r.blocked);
+  const auto ungrown_margin = [&](const Eigen::Vector3d& v) {
+    double m = kInf;
+    for (ConeObstacle o : obs) {
+      o.velocity_radius_mps = 0.0;
+      m = std::min(m, ConflictMargin(o, kEast, v, c.cone_horizon_s));
+    }
+    return m;
+  };
+  double best = -kInf;
+  for (const CandidateOffset& k : g) {
+    if (std::fabs(k.elevation_rad) > c.max_elevation_rad + 1e-9) continue;
+    best = std::max(best, ungrown_margin(18.0 * FlightDirection(k.elevation_rad, k.heading_rad)));
+  }
+  EXPECT_NEAR(r.worst_margin_m, best, 1e-9);
+  EXPECT_NEAR(ungrown_margin(18.0 * FlightDirection(r.path_angle_rad, r.yaw_rad)), best, 1e-9);
+  // The least intrusion with the growth is another measure here.
+  c.blocked_choice = BlockedChoice::kLeastIntrusion;
+  const auto grown = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
+  EXPECT_LT(grown.worst_margin_m, r.worst_margin_m);
+}
+
 // The plain scan ChooseFreeHeading is an optimisation of (its algorithm
 // before the step-cost work of issue 12): every candidate in grid order, its
 // margin over every obstacle, the cheapest free one, else the largest
@@ -315,27 +414,59 @@ FreeHeadingResult ReferenceChoice(const std::vector<ConeObstacle>& obs, const st
     const double dy = std::fabs(WrapAngle(yaw - own_yaw)), de = std::fabs(el - own_el);
     return std::max(std::sqrt(dy / limits.yaw_accel_radps2), std::sqrt(de / limits.pitch_accel_radps2));
   };
-  const auto margin = [&](const Eigen::Vector3d& v, double lag) {
+  const auto margin_against = [&](const std::vector<ConeObstacle>& against, const Eigen::Vector3d& v, double lag) {
     double m = kInf;
-    for (const ConeObstacle& o : obs) m = std::min(m, ConflictMarginWithLag(o, own, v, lag, c.cone_horizon_s));
+    for (const ConeObstacle& o : against) m = std::min(m, ConflictMarginWithLag(o, own, v, lag, c.cone_horizon_s));
     return m;
   };
+  const auto margin = [&](const Eigen::Vector3d& v, double lag) { return margin_against(obs, v, lag); };
   const double wv = c.vertical_cost_weight, wt = c.turn_cost_weight;
-  const double pm = margin(speed * FlightDirection(pref_el, pref_yaw), lag_for(pref_yaw, pref_el));
+  const Eigen::Vector3d pref_v = speed * FlightDirection(pref_el, pref_yaw);
+  const double pm = margin(pref_v, lag_for(pref_yaw, pref_el));
   r.worst_margin_m = pm;
   if (pm > 0.0) return r;
   r.preferred_free = false;
+  // The passing convention: the obstacles blocking the preferred direction,
+  // near head-on and converging; a candidate breaks it if the relative
+  // motion against one of them circles clockwise (its Eq. 10 share and the
+  // vertical rule of EffectiveVelocity applied).
+  std::vector<ConeObstacle> ruled;
+  for (const ConeObstacle& o : obs) {
+    if (c.passing_rule != PassingRule::kCounterClockwise) break;
+    if (ConflictMarginWithLag(o, own, pref_v, lag_for(pref_yaw, pref_el), c.cone_horizon_s) > 0.0) continue;
+    const double vv = o.velocity_mps.norm() * own.norm();
+    if (!(vv > 0.0 && o.velocity_mps.dot(own) <= std::cos(c.passing_rule_angle_rad) * vv)) continue;
+    if (o.position_m.dot(o.velocity_mps - own) < 0.0) ruled.push_back(o);
+  }
+  const auto breaks = [&](const Eigen::Vector3d& v) {
+    for (const ConeObstacle& o : ruled) {
+      const double share = o.share > 1e-6 ? o.share : 1e-6;
+      Eigen::Vector3d v_eff = own + (v - own) / share;
+      if ((v - own).z() * o.position_m.z() >= 0.0) v_eff.z() = v.z();
+      const Eigen::Vector3d u = o.velocity_mps - v_eff;
+      if (o.position_m.x() * u.y() - o.position_m.y() * u.x() < 0.0) return true;
+    }
+    return false;
+  };
+  std::vector<ConeObstacle> ungrown = obs;
+  for (ConeObstacle& o : ungrown) o.velocity_radius_mps = 0.0;
   struct Cand {
     double yaw, el, cost, m;
+    bool breaks;
+    Eigen::Vector3d v;
+    double lag;
   };
   std::vector<Cand> all;
   for (const CandidateOffset& k : grid) {
     const double el = pref_el + k.elevation_rad;
     if (std::fabs(el) > c.max_elevation_rad + 1e-9 && k.elevation_rad != 0.0) continue;
     const double yaw = WrapAngle(pref_yaw + k.heading_rad);
-    const double cost = std::fabs(k.heading_rad) + wv * std::fabs(k.elevation_rad) +
-                        wt * (std::fabs(WrapAngle(yaw - own_yaw)) + wv * std::fabs(el - own_el));
-    all.push_back({yaw, el, cost, margin(speed * FlightDirection(el, yaw), lag_for(yaw, el))});
+    double cost = std::fabs(k.heading_rad) + wv * std::fabs(k.elevation_rad) +
+                  wt * (std::fabs(WrapAngle(yaw - own_yaw)) + wv * std::fabs(el - own_el));
+    const Eigen::Vector3d v = speed * FlightDirection(el, yaw);
+    const bool b = breaks(v);
+    if (b) cost += c.passing_rule_cost_rad;
+    all.push_back({yaw, el, cost, margin(v, lag_for(yaw, el)), b, v, lag_for(yaw, el)});
   }
   double best_cost = kInf;
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -350,9 +481,11 @@ FreeHeadingResult ReferenceChoice(const std::vector<ConeObstacle>& obs, const st
   if (best_cost < kInf) return r;
   r.blocked = true;
   double best = -kInf;
-  for (const Cand& k : all) {
-    if (k.m > best + 1e-9 || (k.m >= best - 1e-9 && k.cost < best_cost)) {
-      best = std::max(best, k.m);
+  for (Cand& k : all) {
+    if (c.blocked_choice == BlockedChoice::kMidpointClearance) k.m = margin_against(ungrown, k.v, k.lag);
+    const double score = k.m - (k.breaks ? c.passing_rule_margin_m : 0.0);
+    if (score > best + 1e-9 || (score >= best - 1e-9 && k.cost < best_cost)) {
+      best = std::max(best, score);
       best_cost = k.cost;
       r.yaw_rad = k.yaw;
       r.path_angle_rad = k.el;
@@ -372,10 +505,21 @@ TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
     return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
   };
   int free = 0, avoiding = 0, blocked = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 600; ++trial) {
     AvoidanceConfig c;
     if (trial % 3 == 1) c.turn_model = TurnModel::kInstant;
     if (trial % 5 == 2) c.responsibility = Responsibility::kFull;
+    // From trial 300 on, the options the presets leave off: the passing
+    // convention (at any angle or near head-on only, with and without a
+    // cost when free, lexicographic or a margin penalty when blocked) and
+    // the blocked choice without the velocity box's growth.
+    if (trial >= 300) {
+      c.passing_rule = trial % 4 == 3 ? PassingRule::kNone : PassingRule::kCounterClockwise;
+      c.passing_rule_angle_rad = trial % 2 ? 0.0 : 0.75 * kPi;
+      c.passing_rule_cost_rad = trial % 7 < 3 ? 0.0 : 0.5 * (trial % 7);
+      if (trial % 11 < 4) c.passing_rule_margin_m = 2.0 * (trial % 11);
+      if (trial % 6 < 3) c.blocked_choice = BlockedChoice::kMidpointClearance;
+    }
     const auto g = MakeCandidateGrid(c);
     const int n = 1 + trial % 40;
     const double spread = trial % 2 ? 60.0 : 200.0;

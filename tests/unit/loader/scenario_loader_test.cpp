@@ -54,7 +54,7 @@ constexpr std::size_t MemberCount() {
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
 static_assert(MemberCount<core::EstimatorConfig>() == 3, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 21, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 26, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 static_assert(MemberCount<core::ProcessNoiseConfig>() == 2, "compare the new ProcessNoiseConfig member below");
@@ -91,6 +91,11 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.turn_model, b.avoidance.turn_model);
   EXPECT_EQ(a.avoidance.turn_cost_weight, b.avoidance.turn_cost_weight);
   EXPECT_EQ(a.avoidance.vertical_cost_weight, b.avoidance.vertical_cost_weight);
+  EXPECT_EQ(a.avoidance.passing_rule, b.avoidance.passing_rule);
+  EXPECT_EQ(a.avoidance.passing_rule_cost_rad, b.avoidance.passing_rule_cost_rad);
+  EXPECT_EQ(a.avoidance.passing_rule_angle_rad, b.avoidance.passing_rule_angle_rad);
+  EXPECT_EQ(a.avoidance.passing_rule_margin_m, b.avoidance.passing_rule_margin_m);
+  EXPECT_EQ(a.avoidance.blocked_choice, b.avoidance.blocked_choice);
   EXPECT_EQ(a.avoidance.orca_horizon_s, b.avoidance.orca_horizon_s);
   EXPECT_EQ(a.control.kp, b.control.kp);
   EXPECT_EQ(a.control.kd, b.control.kd);
