@@ -1,6 +1,7 @@
 #include "dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include "dds/dds_error.hpp"
 #include "dds/discovery.hpp"
@@ -13,6 +14,26 @@
 namespace uavsim::dds {
 
 using namespace eprosima::fastdds::dds;
+
+class Participant::DiscoveryLog : public DomainParticipantListener {
+ public:
+  explicit DiscoveryLog(spdlog::logger& log) : log_(log) {}
+  void on_participant_discovery(DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::string who =
+        PrefixText(info.info.m_guid.guidPrefix) + " ('" + info.info.m_participantName.to_string() + "')";
+    switch (info.status) {
+      case Info::DISCOVERED_PARTICIPANT: log_.debug("participant discovered: {}", who); break;
+      case Info::CHANGED_QOS_PARTICIPANT: log_.trace("participant changed: {}", who); break;
+      case Info::REMOVED_PARTICIPANT: log_.debug("participant left: {}", who); break;
+      case Info::DROPPED_PARTICIPANT: log_.info("participant dropped (its lease expired): {}", who); break;
+    }
+  }
+
+ private:
+  spdlog::logger& log_;
+};
 
 Participant::Participant(const NodeOptions& options, const std::string& name, spdlog::logger& log)
     : log_(log), domain_id_(options.domain_id) {
@@ -38,8 +59,9 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
               options.loss_percent);
   }
   const SecurityFiles security = ApplySecurity(options, name, qos);
+  discovery_log_ = std::make_unique<DiscoveryLog>(log_);
   participant_ = CheckCreated(
-      factory->create_participant(domain_id, qos),
+      factory->create_participant(domain_id, qos, discovery_log_.get(), StatusMask::none()),
       "create_participant(domain " + std::to_string(domain_id) +
           (security.identity.empty() ? std::string()
                                      : ", DDS-Security identity '" + security.identity + "' of " + options.secure_dir) +

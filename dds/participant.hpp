@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 
 #include <spdlog/logger.h>
@@ -56,6 +57,11 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  // Logs remote participants coming and going (debug) and leases that
+  // expired (info: under load, a lapsed lease is the first sign of a peer
+  // that will not match).
+  class DiscoveryLog;
+  std::unique_ptr<DiscoveryLog> discovery_log_;
 };
 
 }  // namespace uavsim::dds

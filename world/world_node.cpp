@@ -155,15 +155,19 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
     });
     if (remaining == 0) break;
     if (stop().requested()) return false;
-    // A participant that left (clean exit, or its 5 s lease expired after a
-    // SIGKILL) will not answer.
-    bool gone = false;
+    // A participant that left (clean exit, or its 30 s lease expired after a
+    // SIGKILL) will not answer: its agent is missing at once, while the wait
+    // for the others goes on.
     for (std::uint32_t id : expect) {
       if (have[id]) continue;
       const std::string& p = slot_prefix_[id];
-      if (!state_reader_->matched().Has(p) || state_reader_->not_alive().Has(p)) gone = true;
+      if (state_reader_->matched().Has(p) && !state_reader_->not_alive().Has(p)) continue;
+      have[id] = true;
+      missing.push_back(id);
+      --remaining;
     }
-    if (gone || Clock::now() >= deadline) {
+    if (remaining == 0) break;
+    if (Clock::now() >= deadline) {
       for (std::uint32_t id : expect) {
         if (!have[id]) missing.push_back(id);
       }
@@ -176,6 +180,7 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
     wakeup().WaitUntil(deadline);
   }
   state_reader_->WakeWhenUnread(dds::StateReader::kNeverWake);  // until the next Collect
+  std::sort(missing.begin(), missing.end());                    // in slot order, however they went missing
   return true;
 }
 

@@ -14,6 +14,8 @@
       <transport_descriptor>
         <transport_id>uavsim.udpv4</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="uavsim.discovery_server" is_default_profile="true">
@@ -23,7 +25,7 @@
         <builtin>
           <discovery_config>
             <discoveryProtocol>SERVER</discoveryProtocol>
-            <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseDuration><sec>30</sec><nanosec>0</nanosec></leaseDuration>
             <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>

@@ -9,10 +9,18 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <!-- Discovery bounded under ~1 s (FASTDDS_NOTES.md); a killed peer is
-         dropped when its 5 s lease expires. Every participant announces
+         dropped when its 30 s lease expires. Every participant announces
          itself to every other one each leaseAnnouncement (multicast: N^2
-         receptions); 1 s (five per lease) halves that against 0.5 s, which
-         mattered at 64-128 participants on 2 cores (docs/PERFORMANCE.md). -->
+         receptions); 1 s halves that against 0.5 s, which mattered at
+         64-128 participants on 2 cores (docs/PERFORMANCE.md). The lease is
+         30 s, not 5 s: with 128 clients on a loaded 2-core machine the
+         Discovery Server's socket overflowed (10 000 datagrams dropped in a
+         run), it let live clients' 5 s leases lapse and told the world they
+         had left (agents declared lost at once: a wrong result), and a
+         client dropped so lost its endpoints at the server for good (a
+         128-agent join that never completed). A killed agent is declared
+         lost by the world's step deadline, not by the lease
+         (docs/PERFORMANCE.md). -->
     <!-- mutation_tries (all three participant profiles): Fast DDS 2.9 gives
          every process participant id 0 and, when a well-known unicast port of
          the domain is taken, tries the next one (+2) up to mutation_tries
@@ -28,7 +36,7 @@
         <builtin>
           <mutation_tries>400</mutation_tries>
           <discovery_config>
-            <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseDuration><sec>30</sec><nanosec>0</nanosec></leaseDuration>
             <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
             <initialAnnouncements>
               <count>10</count>
@@ -53,6 +61,8 @@
       <transport_descriptor>
         <transport_id>uavsim.udpv4</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
@@ -67,7 +77,7 @@
             <discoveryProtocol>CLIENT</discoveryProtocol>
             <!-- Ping the servers every 0.2 s until matched (default 0.45 s). -->
             <clientAnnouncementPeriod><sec>0</sec><nanosec>200000000</nanosec></clientAnnouncementPeriod>
-            <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseDuration><sec>30</sec><nanosec>0</nanosec></leaseDuration>
             <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
@@ -81,7 +91,7 @@
         <builtin>
           <mutation_tries>400</mutation_tries>
           <discovery_config>
-            <leaseDuration><sec>5</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseDuration><sec>30</sec><nanosec>0</nanosec></leaseDuration>
             <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
             <initialAnnouncements>
               <count>10</count>

@@ -39,7 +39,7 @@ TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
   ASSERT_TRUE(WaitForText(world_err, "declared lost", 5.0)) << nodes.StderrOf(world);
   const double detect_s = SecondsSince(killed_at);
   // Deadline 2 s; 1 s of slack for log polling and scheduling on a loaded
-  // 2-core CI machine (the participant lease, 5 s, would fail this).
+  // 2-core CI machine (the participant lease, 30 s, would fail this).
   EXPECT_LE(detect_s, 2.0 + 1.0) << "lost after " << detect_s << " s";
   std::printf("[ info     ] agent declared lost %.3f s after SIGKILL\n", detect_s);
 

@@ -33,8 +33,10 @@
 # Environment: MODES (default "control ds peers") the runs to make, in that
 # order; JOIN_TIMEOUT_S (default 30) the world's join timeout and
 # RUN_TIMEOUT_S (default 60) the bound on one run's world (a 128-agent run
-# takes longer).
+# takes longer); LOG_LEVEL (default info) the nodes' log level (debug logs
+# every participant discovered, left or dropped).
 set -u
+log_level=${LOG_LEVEL:-info}
 bin=$1 uavsim=$2 src=$3 name=$4 domain0=$5 out=$6
 modes=${MODES:-control ds peers}
 join_timeout_s=${JOIN_TIMEOUT_S:-30}
@@ -260,22 +262,34 @@ run() {
   rm -rf "$dir"
   mkdir -p "$dir"
   ip netns exec "$world_host" "$bin/uavsim-monitor" --domain "$domain" "$@" --record "$dir/run.db" \
-    --out "$dir/out" --log-level info >"$dir/monitor.log" 2>&1 &
+    --out "$dir/out" --log-level "$log_level" >"$dir/monitor.log" 2>&1 &
   pids+=($!)
   local monitor_pid=$!
   for i in $(seq "$agents"); do
     ip netns exec "${hosts[$((1 + (i - 1) % 3))]}" "$bin/uavsim-agent" --domain "$domain" "$@" \
-      --log-level info >"$dir/agent$i.log" 2>&1 &
+      --log-level "$log_level" >"$dir/agent$i.log" 2>&1 &
     pids+=($!)
     agent_pids+=($!)
   done
   ip netns exec "$world_host" "$bin/uavsim-world" "$scenario" --domain "$domain" "$@" --seed 1 \
-    --agents "$agents" --monitors 1 --join-timeout-s "$join_timeout" --log-level info \
+    --agents "$agents" --monitors 1 --join-timeout-s "$join_timeout" --log-level "$log_level" \
     >"$dir/world.out" 2>"$dir/world.log" &
   pids+=($!)
   local world_pid=$!
+  # Every 2 s while the world lives: the sockets that dropped datagrams.
+  (while kill -0 "$world_pid" 2>/dev/null; do
+    udp_drop_sockets >"$dir/udp_drops.tmp" && mv "$dir/udp_drops.tmp" "$dir/udp_drops.txt"
+    sleep 2
+  done) &
+  local sampler_pid=$!
+  pids+=($sampler_pid)
   wait_bounded "$world_pid" "$run_timeout_s"
   world_rc=$waited_rc
+  wait_bounded "$sampler_pid" 5
+  if [ -s "$dir/udp_drops.txt" ]; then
+    log "$name: UDP sockets that dropped datagrams for a full receive buffer (last sample while the world ran):"
+    cat "$dir/udp_drops.txt"
+  fi
   hash=$(sed -n 's/^outcome .*state_hash=\([0-9a-f]*\).*/\1/p' "$dir/world.out")
   if [ "$world_rc" != 0 ]; then
     for pid in "${agent_pids[@]}" "$monitor_pid"; do kill -TERM "$pid" 2>/dev/null; done
@@ -299,12 +313,30 @@ run() {
   done
 }
 
+# The world's and the monitor's logs, then those of the agents that did not
+# end on the world's shutdown command or logged a warning or error (at most
+# 12 of them: with 128 agents the full set would bury the world's log), then
+# how many agents logged nothing of note.
 show_logs() {
-  local f
-  for f in "$out/$1"/*.log "$out/$1"/world.out; do
+  local dir=$out/$1 f shown=0 quiet=0
+  for f in "$dir"/world.log "$dir"/world.out "$dir"/monitor.log; do
+    [ -f "$f" ] || continue
+    echo "----- $f"
+    tail -n 40 "$f"
+  done
+  for f in "$dir"/agent*.log; do
+    [ -f "$f" ] || continue
+    if grep -q "shutdown command" "$f" && ! grep -qE " (warning|error|critical) " "$f"; then
+      quiet=$((quiet + 1))
+      continue
+    fi
+    shown=$((shown + 1))
+    [ "$shown" -gt 12 ] && continue
     echo "----- $f"
     tail -n 15 "$f"
   done
+  [ "$shown" -gt 12 ] && echo "----- ... and $((shown - 12)) more agent logs like these"
+  echo "----- $quiet agent logs end on the shutdown command without a warning"
 }
 
 # Seconds between the world's "waiting for" and "started" log lines.
@@ -314,9 +346,34 @@ join_time() {
        END { if (a && b) printf "%.2f", sec(b) - sec(a); else printf "?" }' "$1"
 }
 
+# UDP datagrams each host namespace dropped for a full socket receive buffer
+# (RcvbufErrors of /proc/net/snmp, counted since the namespace was made): a
+# discovery message dropped here can let a participant's lease lapse.
+udp_drops() {
+  local h out=""
+  for h in "${hosts[@]}"; do
+    out+=" ${h##*-} $(ip netns exec "$h" awk '/^Udp:/ { if (!n) { for (i = 1; i <= NF; i++) c[$i] = i; n = 1 }
+      else print $c["RcvbufErrors"] }' /proc/net/snmp)"
+  done
+  echo "${out# }"
+}
+
+# The UDP sockets of the host namespaces that dropped datagrams (ss -uanmp:
+# process, local port, receive buffer size, drops), while the processes live.
+udp_drop_sockets() {
+  local h
+  for h in "${hosts[@]}"; do
+    ip netns exec "$h" ss -uanmp 2>/dev/null | awk -v h="${h##*-}" '
+      /^UNCONN/ { addr = $4; proc = $NF; next }
+      /skmem:/ { if (match($0, /,d[0-9]+\)/)) { d = substr($0, RSTART + 2, RLENGTH - 3)
+                   if (d > 0) { match($0, /rb[0-9]+/); print "  " h " " addr " " proc " " substr($0, RSTART, RLENGTH) " drops " d } } }'
+  done
+}
+
 failures=0
 check_run() {
   local name=$1 domain=$2 leaked
+  log "$name: UDP receive-buffer drops so far per host: $(udp_drops)"
   if [ "$world_rc" != 0 ] || [ "$hash" != "$expected" ]; then
     log "FAILED: $name: world exit $world_rc, state hash '$hash' (want $expected)"
     show_logs "$name"

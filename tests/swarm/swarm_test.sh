@@ -11,7 +11,7 @@
 #          must complete. The time from the kill to the world's "declared
 #          lost" line and the deadline in force are printed (no timed
 #          assertion: under load the deadline is adaptive and bounded by
-#          --lost-deadline-max-s and the 5 s participant lease).
+#          --lost-deadline-max-s and the 30 s participant lease).
 #   hash-ds as hash, with a Fast DDS Discovery Server on 127.0.0.1 (port
 #          20000 + DOMAIN) and every process its client (--discovery-server,
 #          UDP only): the way 128 agent processes run on one host (the
