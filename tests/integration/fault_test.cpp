@@ -1,5 +1,6 @@
 // Faults with real processes: an agent killed with SIGKILL mid-run is
 // declared lost within the deadline and the run completes with the others;
+// an agent that leaves is the only one lost, however many are pending;
 // a killed world makes agents and monitor exit by themselves; a bad scenario
 // and missing agents fail the world cleanly.
 #include <algorithm>
@@ -62,6 +63,35 @@ TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
   ASSERT_TRUE(notes);
   EXPECT_EQ(notes->agents_lost, 1u);
   EXPECT_EQ(reader.Run(id).status, "complete");
+}
+
+// An agent that leaves mid-run (SIGTERM: a clean exit, its participant gone
+// at once) is the only one lost: at the next tick the other agents are still
+// pending when the world sees it gone, and they fly on. (Before, the first
+// gone participant ended the wait for every agent still pending, and all
+// three were lost.)
+TEST(Faults, AgentThatLeavesIsTheOnlyOneLost) {
+  Nodes nodes("fault_agent_left", UAVSIM_DOMAIN_FAULT_AGENT_LEFT);
+  cli::ChildProcess& monitor = nodes.StartMonitor();
+  for (int i = 0; i < 3; ++i) nodes.StartAgent();
+  cli::ChildProcess& world = nodes.StartWorld(Scenario("s3_concentric"), SlowRun());
+  const std::string world_err = nodes.dir() + "/world-4.err";
+  ASSERT_TRUE(WaitForText(world_err, "started", 20.0)) << nodes.StderrOf(world);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));  // well into the run
+  cli::ChildProcess* leaving = nodes.agents()[1];
+  leaving->Signal(SIGTERM);
+
+  ASSERT_TRUE(world.WaitFor(30.0));
+  EXPECT_EQ(world.exit_code(), 0) << nodes.StderrOf(world);
+  const auto outcome = OutcomeOf(nodes.StdoutOf(world));
+  ASSERT_FALSE(outcome.empty());
+  EXPECT_EQ(outcome.at("lost"), "1") << nodes.StderrOf(world);
+  EXPECT_EQ(outcome.at("end"), "no_active_agents");
+  EXPECT_TRUE(nodes.WaitAll(10.0));
+  EXPECT_EQ(monitor.exit_code(), 0);
+  for (cli::ChildProcess* a : nodes.agents()) {
+    if (a != leaving) EXPECT_EQ(a->exit_code(), 0) << nodes.StderrOf(*a);
+  }
 }
 
 TEST(Faults, AgentsAndMonitorExitWhenTheWorldIsKilled) {
