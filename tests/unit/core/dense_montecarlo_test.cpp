@@ -9,7 +9,10 @@
 // collision target is not: Ring16MeetsTheCollisionTarget stays DISABLED
 // (run it with --gtest_also_run_disabled_tests) and
 // Ring16DefaultPresetHoldsItsMeasuredResult guards the measured 2/100
-// against regressions.
+// against regressions. The passing convention and the blocked choice of
+// core/free_heading.hpp (options, off) met the target on these seeds in five
+// settings (0-1/100), by chance: each collided more often than the default
+// on seeds 1..300 (5-8/300 against 3/300; docs/RESULTS.md).
 #include <atomic>
 #include <string>
 #include <thread>
