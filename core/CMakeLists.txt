@@ -28,5 +28,7 @@ add_library(uavsim_core
 target_include_directories(uavsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE uavsim_warnings)
 # Bit-identical results wherever the processes run: no FMA contraction and
-# no host-specific instruction sets (never -march=native here).
-target_compile_options(uavsim_core PRIVATE -ffp-contract=off)
+# no host-specific instruction sets (never -march=native here). PUBLIC: the
+# interval operators are inline in core/interval.hpp, so every includer
+# compiles them.
+target_compile_options(uavsim_core PUBLIC -ffp-contract=off)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <set>
 #include <stdexcept>
 
 #include "core/avoidance.hpp"
@@ -67,24 +66,33 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
 
   // Observe in id order so the noise sequence does not depend on the order
   // the states arrived in.
-  std::vector<const Observed*> order;
-  order.reserve(others.size());
+  // The step's lists are members, cleared here, so that their storage is
+  // reused from step to step (no heap allocation once they have grown).
+  std::vector<const Observed*>& order = order_;
+  order.clear();
   for (const Observed& o : others) {
     if (o.state.id == id_) throw std::invalid_argument("AgentController::Step: agent observes itself");
     order.push_back(&o);
   }
   std::sort(order.begin(), order.end(), [](const Observed* a, const Observed* b) { return a->state.id < b->state.id; });
 
-  std::vector<AvoidanceSet> sets;
-  std::set<std::uint32_t> seen;
+  std::vector<AvoidanceSet>& sets = sets_;
+  sets.clear();
+  std::vector<std::uint32_t>& seen = seen_;  // ascending: `order` is in id order
+  seen.clear();
   const AvoidanceConfig& ac = algorithm_.avoidance;
   const bool orca = ac.mode == AvoidanceMode::kOrca;
   const bool free_heading = !orca && ac.resolution == MultiObstacleResolution::kFreeHeading;
   const bool point = ac.mode == AvoidanceMode::kPoint;
   const bool avoid = ac.mode != AvoidanceMode::kOff;
-  std::vector<ConeObstacle> cones;
-  std::vector<OrcaPlane> planes;
-  std::vector<std::size_t> cone_index;  // decision index of each cone / plane
+  std::vector<ConeObstacle>& cones = cones_;
+  cones.clear();
+  std::vector<OrcaPlane>& planes = planes_;
+  planes.clear();
+  std::vector<std::size_t>& cone_index = cone_index_;  // decision index of each cone / plane
+  cone_index.clear();
+  out.decision.obstacles.reserve(order.size());
+  const Eigen::Matrix3d body_to_enu = BodyToEnu(own.attitude_rad);  // once for every obstacle
   const Eigen::Vector3d va_mid = me.velocity_enu_mps.Mid();
   // The free-heading cones use the agent's velocity as it steers by it (its
   // speed along its flight direction): the obstacle's absolute velocity is
@@ -94,8 +102,8 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     if (!o->state.IsActive()) continue;
     const double range = (o->state.position_enu_m - own.position_enu_m).norm();
     if (range > sensor.range_m) continue;
-    seen.insert(o->state.id);
-    const ObstacleMeasurement m = MeasureObstacle(own, o->state, o->radius_m, sensor, rng_);
+    seen.push_back(o->state.id);
+    const ObstacleMeasurement m = MeasureObstacle(own, body_to_enu, o->state, o->radius_m, sensor, rng_);
     auto it = tracks_.find(o->state.id);
     if (it == tracks_.end()) it = tracks_.emplace(o->state.id, VelocityEstimator(algorithm_.estimator, dt_s_)).first;
     const std::optional<IVec3> c = it->second.Update(m.relative_position_m);
@@ -146,8 +154,11 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     out.decision.obstacles.push_back(d);
   }
   // An obstacle out of sight loses its track; it is re-acquired from scratch.
+  // Both are in ascending id order: one merge pass.
+  std::size_t next_seen = 0;
   for (auto it = tracks_.begin(); it != tracks_.end();) {
-    it = seen.count(it->first) ? std::next(it) : tracks_.erase(it);
+    while (next_seen < seen.size() && seen[next_seen] < it->first) ++next_seen;
+    it = next_seen < seen.size() && seen[next_seen] == it->first ? std::next(it) : tracks_.erase(it);
   }
 
   Eigen::Vector2d e;  // (pitch, yaw) errors

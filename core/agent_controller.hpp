@@ -17,6 +17,8 @@
 #include "core/free_heading.hpp"
 #include "core/interval.hpp"
 #include "core/ivec3.hpp"
+#include "core/orca.hpp"
+#include "core/resolution.hpp"
 #include "core/rng.hpp"
 #include "core/scenario.hpp"
 #include "core/state.hpp"
@@ -82,6 +84,14 @@ class AgentController {
   Rng process_rng_;
   std::vector<CandidateOffset> grid_;  // free-heading candidates, built once
   std::map<std::uint32_t, VelocityEstimator> tracks_;
+  // Scratch lists of Step, kept so that their storage is reused (no state
+  // carries over: Step clears each before use).
+  std::vector<const Observed*> order_;
+  std::vector<std::uint32_t> seen_;
+  std::vector<AvoidanceSet> sets_;
+  std::vector<ConeObstacle> cones_;
+  std::vector<OrcaPlane> planes_;
+  std::vector<std::size_t> cone_index_;
   bool has_prev_error_ = false;
   Eigen::Vector2d prev_error_ = Eigen::Vector2d::Zero();  // pitch, yaw
 };

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -15,79 +13,12 @@ namespace {
 
 namespace bi = boost::numeric::interval_lib;
 
-// Outward rounding without touching the FPU mode. Each bound is computed in
-// round-to-nearest; error-free transformations (TwoSum, an fma residual)
-// tell whether and in which direction it was rounded, and only then is it
-// moved one ulp outward. So exact results stay exact ([1,2] + [3,4] is
-// [4,6]) and inexact ones are enclosed. Switching the rounding mode around
-// every operation (rounded_arith_std) measured about ten times slower on
-// x86-64 and would affect arithmetic outside this file under -O2.
-constexpr double kBig = 1e290;    // margin below overflow for the error terms
-constexpr double kTiny = 1e-290;  // below this products may lose bits to underflow
-
-inline double NextUp(double x) {
-  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
-  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  b = x > 0.0 ? b + 1 : b - 1;
-  std::memcpy(&x, &b, sizeof b);
-  return x;
-}
-inline double NextDown(double x) { return -NextUp(-x); }
-
-// Sign of (exact - rounded) for r = fl(x + y): -1, 0 or +1; 2 if unknown.
-inline int AddError(double x, double y, double r) {
-  if (!std::isfinite(r)) return std::isfinite(x) && std::isfinite(y) ? 2 : 0;
-  const double yv = r - x;
-  const double e = (x - (r - yv)) + (y - yv);  // TwoSum
-  return (e > 0.0) - (e < 0.0);
-}
-
-// Rounding error e = exact - r of r = fl(x * y), exactly: fma rounds once,
-// and x * y - r is representable unless it underflows. std::fma is
-// correctly rounded by definition, so hardware and software fma agree bit
-// for bit. Returns false if it cannot be told (overflow, underflow range).
-inline bool MulErrorValue(double x, double y, double r, double& e) {
-  if (x == 0.0 || y == 0.0 || !std::isfinite(x) || !std::isfinite(y)) {
-    e = 0.0;
-    return true;
-  }
-  if (!std::isfinite(r) || std::fabs(r) > kBig || std::fabs(r) < kTiny) return false;
-  e = std::fma(x, y, -r);
-  return true;
-}
-
-inline int Sign(double v) { return (v > 0.0) - (v < 0.0); }
-
-// Sign of (exact - rounded) for r = fl(x * y); 2 if it cannot be told.
-inline int MulError(double x, double y, double r) {
-  double e;
-  return MulErrorValue(x, y, r, e) ? Sign(e) : 2;
-}
-
-// Sign of (x / y - q) for q = fl(x / y): the remainder x - q y is exact
-// (x - p is exact by Sterbenz since p is close to x), its sign over y's.
-inline int DivError(double x, double y, double q) {
-  if (!std::isfinite(x) || !std::isfinite(y)) return 0;
-  if (!std::isfinite(q) || q == 0.0) return x == 0.0 ? 0 : 2;
-  const double p = q * y;
-  double pe;
-  if (!MulErrorValue(q, y, p, pe)) return 2;
-  return Sign((x - p) - pe) * Sign(y);
-}
-
-// Sign of (sqrt(x) - r) for r = fl(sqrt(x)): the sign of x - r^2.
-inline int SqrtError(double x, double r) {
-  if (!std::isfinite(r) || r == 0.0) return 0;
-  const double p = r * r;
-  double pe;
-  if (!MulErrorValue(r, r, p, pe)) return 2;
-  return Sign((x - p) - pe);
-}
-
-inline double Lower(double r, int err) { return err == 0 || err == 1 ? r : NextDown(r); }
-inline double Upper(double r, int err) { return err == 0 || err == -1 ? r : NextUp(r); }
+// The rounding of the inline operators (interval.hpp) as a Boost.Interval
+// policy, for the reference formulation, DivideSplit and division by an
+// interval that contains zero. Switching the rounding mode around every
+// operation (rounded_arith_std) measured about ten times slower on x86-64
+// and would affect arithmetic outside this file under -O2.
+using namespace interval_rounding;
 
 struct OutwardUlp {
   void init() {}
@@ -99,41 +30,17 @@ struct OutwardUlp {
   double conv_up(const U& v) {
     return static_cast<double>(v);
   }
-  double add_down(double x, double y) {
-    const double r = x + y;
-    return Lower(r, AddError(x, y, r));
-  }
-  double add_up(double x, double y) {
-    const double r = x + y;
-    return Upper(r, AddError(x, y, r));
-  }
-  double sub_down(double x, double y) { return add_down(x, -y); }
-  double sub_up(double x, double y) { return add_up(x, -y); }
-  double mul_down(double x, double y) {
-    const double r = x * y;
-    return Lower(r, MulError(x, y, r));
-  }
-  double mul_up(double x, double y) {
-    const double r = x * y;
-    return Upper(r, MulError(x, y, r));
-  }
-  double div_down(double x, double y) {
-    const double q = x / y;
-    return Lower(q, DivError(x, y, q));
-  }
-  double div_up(double x, double y) {
-    const double q = x / y;
-    return Upper(q, DivError(x, y, q));
-  }
+  double add_down(double x, double y) { return AddDown(x, y); }
+  double add_up(double x, double y) { return AddUp(x, y); }
+  double sub_down(double x, double y) { return SubDown(x, y); }
+  double sub_up(double x, double y) { return SubUp(x, y); }
+  double mul_down(double x, double y) { return MulDown(x, y); }
+  double mul_up(double x, double y) { return MulUp(x, y); }
+  double div_down(double x, double y) { return DivDown(x, y); }
+  double div_up(double x, double y) { return DivUp(x, y); }
   double median(double x, double y) { return (x + y) / 2; }
-  double sqrt_down(double x) {
-    const double r = std::sqrt(x);
-    return std::max(0.0, Lower(r, SqrtError(x, r)));
-  }
-  double sqrt_up(double x) {
-    const double r = std::sqrt(x);
-    return Upper(r, SqrtError(x, r));
-  }
+  double sqrt_down(double x) { return SqrtDown(x); }
+  double sqrt_up(double x) { return SqrtUp(x); }
   double int_down(double x) { return std::floor(x); }
   double int_up(double x) { return std::ceil(x); }
 };
@@ -168,64 +75,32 @@ Interval FromBoost(const Boost& b) {
 }
 }  // namespace
 
-Interval::Interval(double v) : lo_(v), hi_(v) {
-  if (std::isnan(v)) throw std::invalid_argument("Interval: point value is NaN");
+void Interval::ThrowNaNPoint() { throw std::invalid_argument("Interval: point value is NaN"); }
+
+void Interval::ThrowBadBounds(double lo, double hi) {
+  std::ostringstream os;
+  os << "Interval: invalid bounds [" << lo << ", " << hi << "]";
+  throw std::invalid_argument(os.str());
 }
 
-Interval::Interval(double lo, double hi) : lo_(lo), hi_(hi) {
-  if (std::isnan(lo) || std::isnan(hi) || lo > hi) {
-    std::ostringstream os;
-    os << "Interval: invalid bounds [" << lo << ", " << hi << "]";
-    throw std::invalid_argument(os.str());
-  }
+void Interval::ThrowMidOfEmpty() { throw std::logic_error("Interval::Mid of the empty set"); }
+
+double Interval::MidUnbounded() const {
+  if (std::isinf(lo_) && std::isinf(hi_)) return 0.0;
+  if (std::isinf(lo_)) return -std::numeric_limits<double>::max();
+  return std::numeric_limits<double>::max();
 }
 
-Interval Interval::Empty() { return Interval(kInf, -kInf, Unchecked{}); }
-Interval Interval::Entire() { return Interval(-kInf, kInf, Unchecked{}); }
-
-Interval Interval::Around(double mid, double radius) {
-  if (!(radius >= 0.0)) {
-    std::ostringstream os;
-    os << "Interval::Around: radius must be >= 0, got " << radius;
-    throw std::invalid_argument(os.str());
-  }
-  return Interval(mid) + Interval(-radius, radius);
+void Interval::ThrowBadRadius(double radius) {
+  std::ostringstream os;
+  os << "Interval::Around: radius must be >= 0, got " << radius;
+  throw std::invalid_argument(os.str());
 }
-
-bool Interval::IsBounded() const { return !IsEmpty() && std::isfinite(lo_) && std::isfinite(hi_); }
 
 bool Interval::Contains(const Interval& other) const {
   if (other.IsEmpty()) return true;
   if (IsEmpty()) return false;
   return lo_ <= other.lo_ && other.hi_ <= hi_;
-}
-
-double Interval::Mid() const {
-  if (IsEmpty()) throw std::logic_error("Interval::Mid of the empty set");
-  if (std::isinf(lo_) && std::isinf(hi_)) return 0.0;
-  if (std::isinf(lo_)) return -std::numeric_limits<double>::max();
-  if (std::isinf(hi_)) return std::numeric_limits<double>::max();
-  // hi - lo overflows for bounds of opposite sign near +-max; halving the
-  // bounds first cannot overflow (and is only used then, as it can underflow).
-  const double m = lo_ + 0.5 * (hi_ - lo_);
-  if (std::isfinite(m)) return m;
-  return 0.5 * lo_ + 0.5 * hi_;
-}
-
-double Interval::Mig() const {
-  if (IsEmpty()) return kInf;
-  if (lo_ <= 0.0 && hi_ >= 0.0) return 0.0;
-  return std::min(std::fabs(lo_), std::fabs(hi_));
-}
-
-double Interval::Mag() const {
-  if (IsEmpty()) return 0.0;
-  return std::max(std::fabs(lo_), std::fabs(hi_));
-}
-
-Interval Interval::operator-() const {
-  if (IsEmpty()) return *this;
-  return Interval(-hi_, -lo_, Unchecked{});
 }
 
 Interval& Interval::operator+=(const Interval& o) { return *this = *this + o; }
@@ -241,29 +116,48 @@ std::string Interval::ToString() const {
   return os.str();
 }
 
-Interval operator+(const Interval& a, const Interval& b) {
+namespace interval_rounding {
+Interval DivideByZeroContaining(const Interval& a, const Interval& b) { return FromBoost(ToBoost(a) / ToBoost(b)); }
+}  // namespace interval_rounding
+
+namespace reference {
+
+Interval Add(const Interval& a, const Interval& b) {
   if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
   return FromBoost(ToBoost(a) + ToBoost(b));
 }
 
-Interval operator-(const Interval& a, const Interval& b) {
+Interval Sub(const Interval& a, const Interval& b) {
   if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
   return FromBoost(ToBoost(a) - ToBoost(b));
 }
 
-Interval operator*(const Interval& a, const Interval& b) {
+Interval Mul(const Interval& a, const Interval& b) {
   if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
   // An exact zero times anything (even an unbounded interval) is zero.
   if ((a.lo() == 0.0 && a.hi() == 0.0) || (b.lo() == 0.0 && b.hi() == 0.0)) return Interval(0.0);
   return FromBoost(ToBoost(a) * ToBoost(b));
 }
 
-Interval operator/(const Interval& a, const Interval& b) {
+Interval Div(const Interval& a, const Interval& b) {
   if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
   if (b.lo() == 0.0 && b.hi() == 0.0) return Interval::Empty();
   if (a.lo() == 0.0 && a.hi() == 0.0) return Interval(0.0);
   return FromBoost(ToBoost(a) / ToBoost(b));
 }
+
+Interval Sqr(const Interval& x) {
+  if (x.IsEmpty()) return x;
+  return FromBoost(boost::numeric::square(ToBoost(x)));
+}
+
+Interval Sqrt(const Interval& x) {
+  if (x.IsEmpty() || x.hi() < 0.0) return Interval::Empty();
+  Interval nonneg = MakeUnchecked(std::max(0.0, x.lo()), x.hi());
+  return FromBoost(boost::numeric::sqrt(ToBoost(nonneg)));
+}
+
+}  // namespace reference
 
 bool operator==(const Interval& a, const Interval& b) {
   if (a.IsEmpty() && b.IsEmpty()) return true;
@@ -280,17 +174,6 @@ SplitQuotient DivideSplit(const Interval& a, const Interval& b) {
   SplitQuotient out{FromBoost(first), std::nullopt};
   if (two) out.second = FromBoost(bi::division_part2(ToBoost(a), ToBoost(b)));
   return out;
-}
-
-Interval Sqr(const Interval& x) {
-  if (x.IsEmpty()) return x;
-  return FromBoost(boost::numeric::square(ToBoost(x)));
-}
-
-Interval Sqrt(const Interval& x) {
-  if (x.IsEmpty() || x.hi() < 0.0) return Interval::Empty();
-  Interval nonneg = MakeUnchecked(std::max(0.0, x.lo()), x.hi());
-  return FromBoost(boost::numeric::sqrt(ToBoost(nonneg)));
 }
 
 Interval Abs(const Interval& x) {
@@ -312,8 +195,10 @@ bool HitsLattice(double lo, double hi, double phase, double period) {
 Interval Cos(const Interval& x) {
   if (x.IsEmpty()) return x;
   if (!x.IsBounded() || x.Width() >= 2.0 * kPi) return Interval(-1.0, 1.0);
-  double lo = std::min(std::cos(x.lo()), std::cos(x.hi()));
-  double hi = std::max(std::cos(x.lo()), std::cos(x.hi()));
+  // Each bound's cosine once (libm calls are not merged under -fmath-errno).
+  const double c_lo = std::cos(x.lo()), c_hi = std::cos(x.hi());
+  double lo = std::min(c_lo, c_hi);
+  double hi = std::max(c_lo, c_hi);
   lo = Down(lo);
   hi = Up(hi);
   if (HitsLattice(x.lo(), x.hi(), 0.0, 2.0 * kPi)) hi = 1.0;
@@ -324,8 +209,9 @@ Interval Cos(const Interval& x) {
 Interval Sin(const Interval& x) {
   if (x.IsEmpty()) return x;
   if (!x.IsBounded() || x.Width() >= 2.0 * kPi) return Interval(-1.0, 1.0);
-  double lo = std::min(std::sin(x.lo()), std::sin(x.hi()));
-  double hi = std::max(std::sin(x.lo()), std::sin(x.hi()));
+  const double s_lo = std::sin(x.lo()), s_hi = std::sin(x.hi());
+  double lo = std::min(s_lo, s_hi);
+  double hi = std::max(s_lo, s_hi);
   lo = Down(lo);
   hi = Up(hi);
   if (HitsLattice(x.lo(), x.hi(), 0.5 * kPi, 2.0 * kPi)) hi = 1.0;

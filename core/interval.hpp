@@ -12,8 +12,19 @@
 // std::invalid_argument naming the values. No operation ever yields a NaN
 // bound: where IEEE arithmetic would (0 * inf), the result is widened to the
 // whole real line, which is still a valid enclosure.
+//
+// + - * / Sqr Sqrt are inline (below the class): Boost.Interval's case
+// analysis with the same rounding, so the same bits as the out-of-line
+// Boost formulation kept in namespace `reference` (which the tests compare
+// them with). Every target that includes this header gets uavsim_core's
+// -ffp-contract=off (core/CMakeLists.txt), so no compiler fuses them.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -24,31 +35,53 @@ class Interval {
   // The degenerate interval [0, 0].
   constexpr Interval() = default;
   // The degenerate interval [v, v]. Throws if v is NaN.
-  Interval(double v);  // NOLINT(google-explicit-constructor): points are intervals.
+  Interval(double v) : lo_(v), hi_(v) {  // NOLINT(google-explicit-constructor): points are intervals.
+    if (std::isnan(v)) ThrowNaNPoint();
+  }
   // [lo, hi]. Throws std::invalid_argument if lo > hi or either is NaN.
-  Interval(double lo, double hi);
+  Interval(double lo, double hi) : lo_(lo), hi_(hi) {
+    if (std::isnan(lo) || std::isnan(hi) || lo > hi) ThrowBadBounds(lo, hi);
+  }
 
-  static Interval Empty();
-  static Interval Entire();
+  static Interval Empty() { return Interval(kInf_, -kInf_, Unchecked{}); }
+  static Interval Entire() { return Interval(-kInf_, kInf_, Unchecked{}); }
   // [mid - radius, mid + radius]; radius must be >= 0.
-  static Interval Around(double mid, double radius);
+  static Interval Around(double mid, double radius);  // inline, below the operators
 
   double lo() const { return lo_; }
   double hi() const { return hi_; }
   bool IsEmpty() const { return lo_ > hi_; }
-  bool IsBounded() const;
+  bool IsBounded() const { return !IsEmpty() && std::isfinite(lo_) && std::isfinite(hi_); }
   bool Contains(double v) const { return lo_ <= v && v <= hi_; }
   bool Contains(const Interval& other) const;
   // Midpoint; 0 for the whole line, the finite bound +- max for half-lines.
   // Throws std::logic_error on the empty set.
-  double Mid() const;
+  double Mid() const {
+    if (IsEmpty()) ThrowMidOfEmpty();
+    if (std::isinf(lo_) || std::isinf(hi_)) return MidUnbounded();
+    // hi - lo overflows for bounds of opposite sign near +-max; halving the
+    // bounds first cannot overflow (and is only used then, as it can underflow).
+    const double m = lo_ + 0.5 * (hi_ - lo_);
+    if (std::isfinite(m)) return m;
+    return 0.5 * lo_ + 0.5 * hi_;
+  }
   double Width() const { return hi_ - lo_; }
   double Radius() const { return 0.5 * Width(); }
   // Smallest and largest absolute value of the members.
-  double Mig() const;
-  double Mag() const;
+  double Mig() const {
+    if (IsEmpty()) return kInf_;
+    if (lo_ <= 0.0 && hi_ >= 0.0) return 0.0;
+    return std::min(std::fabs(lo_), std::fabs(hi_));
+  }
+  double Mag() const {
+    if (IsEmpty()) return 0.0;
+    return std::max(std::fabs(lo_), std::fabs(hi_));
+  }
 
-  Interval operator-() const;
+  Interval operator-() const {
+    if (IsEmpty()) return *this;
+    return Interval(-hi_, -lo_, Unchecked{});
+  }
   Interval& operator+=(const Interval& o);
   Interval& operator-=(const Interval& o);
   Interval& operator*=(const Interval& o);
@@ -60,18 +93,237 @@ class Interval {
   struct Unchecked {};
   Interval(double lo, double hi, Unchecked) : lo_(lo), hi_(hi) {}
   friend Interval MakeUnchecked(double lo, double hi);
+  // The result of a rounded operation from its bounds (see the inline operators).
+  static Interval FromRounded(double lo, double hi) {
+    // Boost's NaN (0 * inf, inf - inf): the whole line; crossed bounds: empty.
+    if (std::isnan(lo) || std::isnan(hi)) return Interval(-kInf_, kInf_, Unchecked{});
+    if (!(lo <= hi)) return Interval(kInf_, -kInf_, Unchecked{});
+    return Interval(lo, hi, Unchecked{});
+  }
+  friend Interval operator+(const Interval& a, const Interval& b);
+  friend Interval operator-(const Interval& a, const Interval& b);
+  friend Interval operator*(const Interval& a, const Interval& b);
+  friend Interval operator/(const Interval& a, const Interval& b);
+  friend Interval Sqr(const Interval& x);
+  friend Interval Sqrt(const Interval& x);
+  [[noreturn]] static void ThrowNaNPoint();
+  [[noreturn]] static void ThrowBadBounds(double lo, double hi);
+  [[noreturn]] static void ThrowMidOfEmpty();
+  [[noreturn]] static void ThrowBadRadius(double radius);
+  double MidUnbounded() const;
+  static constexpr double kInf_ = std::numeric_limits<double>::infinity();
 
   double lo_ = 0.0;
   double hi_ = 0.0;
 };
 
-Interval operator+(const Interval& a, const Interval& b);
-Interval operator-(const Interval& a, const Interval& b);
-Interval operator*(const Interval& a, const Interval& b);
+// Outward rounding without touching the FPU mode. Each bound is computed in
+// round-to-nearest; error-free transformations (TwoSum, an fma residual)
+// tell whether and in which direction it was rounded, and only then is it
+// moved one ulp outward. So exact results stay exact ([1,2] + [3,4] is
+// [4,6]) and inexact ones are enclosed.
+namespace interval_rounding {
+
+constexpr double kBig = 1e290;    // margin below overflow for the error terms
+constexpr double kTiny = 1e-290;  // below this products may lose bits to underflow
+
+inline double NextUp(double x) {
+  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  b = x > 0.0 ? b + 1 : b - 1;
+  std::memcpy(&x, &b, sizeof b);
+  return x;
+}
+inline double NextDown(double x) { return -NextUp(-x); }
+
+// Sign of (exact - rounded) for r = fl(x + y): -1, 0 or +1; 2 if unknown.
+inline int AddError(double x, double y, double r) {
+  if (!std::isfinite(r)) return std::isfinite(x) && std::isfinite(y) ? 2 : 0;
+  const double yv = r - x;
+  const double e = (x - (r - yv)) + (y - yv);  // TwoSum
+  return (e > 0.0) - (e < 0.0);
+}
+
+// Rounding error e = exact - r of r = fl(x * y), exactly: fma rounds once,
+// and x * y - r is representable unless it underflows. std::fma is
+// correctly rounded by definition, so hardware and software fma agree bit
+// for bit. Returns false if it cannot be told (overflow, underflow range).
+inline bool MulErrorValue(double x, double y, double r, double& e) {
+  if (x == 0.0 || y == 0.0 || !std::isfinite(x) || !std::isfinite(y)) {
+    e = 0.0;
+    return true;
+  }
+  if (!std::isfinite(r) || std::fabs(r) > kBig || std::fabs(r) < kTiny) return false;
+  e = std::fma(x, y, -r);
+  return true;
+}
+
+inline int Sign(double v) { return (v > 0.0) - (v < 0.0); }
+
+// Sign of (exact - rounded) for r = fl(x * y); 2 if it cannot be told.
+inline int MulError(double x, double y, double r) {
+  double e;
+  return MulErrorValue(x, y, r, e) ? Sign(e) : 2;
+}
+
+// Sign of (x / y - q) for q = fl(x / y): the remainder x - q y is exact
+// (x - p is exact by Sterbenz since p is close to x), its sign over y's.
+inline int DivError(double x, double y, double q) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return 0;
+  if (!std::isfinite(q) || q == 0.0) return x == 0.0 ? 0 : 2;
+  const double p = q * y;
+  double pe;
+  if (!MulErrorValue(q, y, p, pe)) return 2;
+  return Sign((x - p) - pe) * Sign(y);
+}
+
+// Sign of (sqrt(x) - r) for r = fl(sqrt(x)): the sign of x - r^2.
+inline int SqrtError(double x, double r) {
+  if (!std::isfinite(r) || r == 0.0) return 0;
+  const double p = r * r;
+  double pe;
+  if (!MulErrorValue(r, r, p, pe)) return 2;
+  return Sign((x - p) - pe);
+}
+
+inline double Lower(double r, int err) { return err == 0 || err == 1 ? r : NextDown(r); }
+inline double Upper(double r, int err) { return err == 0 || err == -1 ? r : NextUp(r); }
+
+inline double AddDown(double x, double y) {
+  const double r = x + y;
+  return Lower(r, AddError(x, y, r));
+}
+inline double AddUp(double x, double y) {
+  const double r = x + y;
+  return Upper(r, AddError(x, y, r));
+}
+inline double SubDown(double x, double y) { return AddDown(x, -y); }
+inline double SubUp(double x, double y) { return AddUp(x, -y); }
+inline double MulDown(double x, double y) {
+  const double r = x * y;
+  return Lower(r, MulError(x, y, r));
+}
+inline double MulUp(double x, double y) {
+  const double r = x * y;
+  return Upper(r, MulError(x, y, r));
+}
+inline double DivDown(double x, double y) {
+  const double q = x / y;
+  return Lower(q, DivError(x, y, q));
+}
+inline double DivUp(double x, double y) {
+  const double q = x / y;
+  return Upper(q, DivError(x, y, q));
+}
+inline double SqrtDown(double x) {
+  const double r = std::sqrt(x);
+  return std::max(0.0, Lower(r, SqrtError(x, r)));
+}
+inline double SqrtUp(double x) {
+  const double r = std::sqrt(x);
+  return Upper(r, SqrtError(x, r));
+}
+
+// a / b where b contains zero (and neither is empty or [0, 0]): out of line.
+Interval DivideByZeroContaining(const Interval& a, const Interval& b);
+
+}  // namespace interval_rounding
+
+// The operators below follow Boost.Interval's case analysis by signs
+// (boost/numeric/interval/arith.hpp, arith2.hpp, detail/division.hpp),
+// including the order of its min/max (which decides where a NaN from
+// 0 * inf goes before it widens the result to the whole line).
+inline Interval operator+(const Interval& a, const Interval& b) {
+  namespace r = interval_rounding;
+  if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+  return Interval::FromRounded(r::AddDown(a.lo(), b.lo()), r::AddUp(a.hi(), b.hi()));
+}
+
+inline Interval operator-(const Interval& a, const Interval& b) {
+  namespace r = interval_rounding;
+  if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+  return Interval::FromRounded(r::SubDown(a.lo(), b.hi()), r::SubUp(a.hi(), b.lo()));
+}
+
+inline Interval operator*(const Interval& a, const Interval& b) {
+  namespace r = interval_rounding;
+  if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+  // An exact zero times anything (even an unbounded interval) is zero.
+  if ((a.lo() == 0.0 && a.hi() == 0.0) || (b.lo() == 0.0 && b.hi() == 0.0)) return Interval(0.0);
+  const double xl = a.lo(), xu = a.hi(), yl = b.lo(), yu = b.hi();
+  double lo = 0.0, hi = 0.0;  // the Z cases (unreachable after the zero test)
+  if (xl < 0.0) {
+    if (xu > 0.0) {
+      if (yl < 0.0) {
+        if (yu > 0.0) {  // M * M
+          lo = std::min(r::MulDown(xl, yu), r::MulDown(xu, yl));
+          hi = std::max(r::MulUp(xl, yl), r::MulUp(xu, yu));
+        } else {  // M * N
+          lo = r::MulDown(xu, yl);
+          hi = r::MulUp(xl, yl);
+        }
+      } else if (yu > 0.0) {  // M * P
+        lo = r::MulDown(xl, yu);
+        hi = r::MulUp(xu, yu);
+      }
+    } else if (yl < 0.0) {
+      if (yu > 0.0) {  // N * M
+        lo = r::MulDown(xl, yu);
+        hi = r::MulUp(xl, yl);
+      } else {  // N * N
+        lo = r::MulDown(xu, yu);
+        hi = r::MulUp(xl, yl);
+      }
+    } else if (yu > 0.0) {  // N * P
+      lo = r::MulDown(xl, yu);
+      hi = r::MulUp(xu, yl);
+    }
+  } else if (xu > 0.0) {
+    if (yl < 0.0) {
+      if (yu > 0.0) {  // P * M
+        lo = r::MulDown(xu, yl);
+        hi = r::MulUp(xu, yu);
+      } else {  // P * N
+        lo = r::MulDown(xu, yl);
+        hi = r::MulUp(xl, yu);
+      }
+    } else if (yu > 0.0) {  // P * P
+      lo = r::MulDown(xl, yl);
+      hi = r::MulUp(xu, yu);
+    }
+  }
+  return Interval::FromRounded(lo, hi);
+}
+
 // Division. If b contains zero the result is the hull of the true quotient
 // set: a half-line or the whole line; if b is exactly {0} the quotient set is
 // empty and so is the result.
-Interval operator/(const Interval& a, const Interval& b);
+inline Interval operator/(const Interval& a, const Interval& b) {
+  namespace r = interval_rounding;
+  if (a.IsEmpty() || b.IsEmpty()) return Interval::Empty();
+  if (b.lo() == 0.0 && b.hi() == 0.0) return Interval::Empty();
+  if (a.lo() == 0.0 && a.hi() == 0.0) return Interval(0.0);
+  const double xl = a.lo(), xu = a.hi(), yl = b.lo(), yu = b.hi();
+  if (yl <= 0.0 && yu >= 0.0) return r::DivideByZeroContaining(a, b);
+  if (xu < 0.0) {
+    if (yu < 0.0) return Interval::FromRounded(r::DivDown(xu, yl), r::DivUp(xl, yu));
+    return Interval::FromRounded(r::DivDown(xl, yl), r::DivUp(xu, yu));
+  }
+  if (xl < 0.0) {
+    if (yu < 0.0) return Interval::FromRounded(r::DivDown(xu, yu), r::DivUp(xl, yu));
+    return Interval::FromRounded(r::DivDown(xl, yl), r::DivUp(xu, yl));
+  }
+  if (yu < 0.0) return Interval::FromRounded(r::DivDown(xu, yu), r::DivUp(xl, yl));
+  return Interval::FromRounded(r::DivDown(xl, yu), r::DivUp(xu, yl));
+}
+
+inline Interval Interval::Around(double mid, double radius) {
+  if (!(radius >= 0.0)) ThrowBadRadius(radius);
+  return Interval(mid) + Interval(-radius, radius);
+}
+
 bool operator==(const Interval& a, const Interval& b);
 inline bool operator!=(const Interval& a, const Interval& b) { return !(a == b); }
 
@@ -83,9 +335,22 @@ struct SplitQuotient {
 };
 SplitQuotient DivideSplit(const Interval& a, const Interval& b);
 
-Interval Sqr(const Interval& x);
+inline Interval Sqr(const Interval& x) {
+  namespace r = interval_rounding;
+  if (x.IsEmpty()) return x;
+  const double xl = x.lo(), xu = x.hi();
+  if (xu < 0.0) return Interval::FromRounded(r::MulDown(xu, xu), r::MulUp(xl, xl));
+  if (xl > 0.0) return Interval::FromRounded(r::MulDown(xl, xl), r::MulUp(xu, xu));
+  return Interval::FromRounded(0.0, -xl > xu ? r::MulUp(xl, xl) : r::MulUp(xu, xu));
+}
+
 // Square root of the non-negative part; empty if x is entirely negative.
-Interval Sqrt(const Interval& x);
+inline Interval Sqrt(const Interval& x) {
+  namespace r = interval_rounding;
+  if (x.IsEmpty() || x.hi() < 0.0) return Interval::Empty();
+  const double lo = std::max(0.0, x.lo());
+  return Interval::FromRounded(!(lo > 0.0) ? 0.0 : r::SqrtDown(lo), r::SqrtUp(x.hi()));
+}
 Interval Abs(const Interval& x);
 Interval Sin(const Interval& x);
 Interval Cos(const Interval& x);
@@ -96,5 +361,17 @@ Interval Atan2(const Interval& y, const Interval& x);
 // Smallest interval containing both.
 Interval Hull(const Interval& a, const Interval& b);
 Interval Intersect(const Interval& a, const Interval& b);
+
+// The out-of-line Boost.Interval formulation of the inline operators (as
+// before they were inlined), with the same rounding policy: the reference
+// the tests hold the inline operators to, bit for bit.
+namespace reference {
+Interval Add(const Interval& a, const Interval& b);
+Interval Sub(const Interval& a, const Interval& b);
+Interval Mul(const Interval& a, const Interval& b);
+Interval Div(const Interval& a, const Interval& b);
+Interval Sqr(const Interval& x);
+Interval Sqrt(const Interval& x);
+}  // namespace reference
 
 }  // namespace uavsim::core

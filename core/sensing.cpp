@@ -41,13 +41,18 @@ Interval RadiusBox(const Interval& width_rad, const Interval& range_m) {
 
 ObstacleMeasurement MeasureObstacle(const AgentState& own, const AgentState& obstacle, double obstacle_radius_m,
                                     const SensorConfig& sensor, Rng& rng) {
+  return MeasureObstacle(own, BodyToEnu(own.attitude_rad), obstacle, obstacle_radius_m, sensor, rng);
+}
+
+ObstacleMeasurement MeasureObstacle(const AgentState& own, const Eigen::Matrix3d& body_to_enu,
+                                    const AgentState& obstacle, double obstacle_radius_m, const SensorConfig& sensor,
+                                    Rng& rng) {
   const Eigen::Vector3d rel_enu = obstacle.position_enu_m - own.position_enu_m;
   const double d = rel_enu.norm();
   if (!(d > 0.0)) {
     throw std::invalid_argument("MeasureObstacle: observer and obstacle centres coincide (agent " +
                                 std::to_string(own.id) + ", obstacle " + std::to_string(obstacle.id) + ")");
   }
-  const Eigen::Matrix3d body_to_enu = BodyToEnu(own.attitude_rad);
   const Eigen::Vector3d rel_body = body_to_enu.transpose() * rel_enu;
   const double azimuth = std::atan2(rel_body.y(), rel_body.x());
   const double elevation = std::atan2(rel_body.z(), std::hypot(rel_body.x(), rel_body.y()));

@@ -40,6 +40,11 @@ OwnMeasurement MeasureOwn(const AgentState& own, const SensorConfig& sensor, Rng
 // coincide.
 ObstacleMeasurement MeasureObstacle(const AgentState& own, const AgentState& obstacle, double obstacle_radius_m,
                                     const SensorConfig& sensor, Rng& rng);
+// The same with the observer's BodyToEnu(own.attitude_rad) given, so that a
+// step that measures many obstacles rotates once (the same bits).
+ObstacleMeasurement MeasureObstacle(const AgentState& own, const Eigen::Matrix3d& body_to_enu,
+                                    const AgentState& obstacle, double obstacle_radius_m, const SensorConfig& sensor,
+                                    Rng& rng);
 
 // Eq. 1 and Eq. 2 on given interval measurements (exposed for tests).
 IVec3 PositionBox(const Interval& azimuth_rad, const Interval& elevation_rad, const Interval& range_m);

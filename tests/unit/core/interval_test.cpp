@@ -11,10 +11,12 @@
 #include <algorithm>
 #include <cfenv>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 namespace uavsim::core {
 namespace {
@@ -325,6 +327,72 @@ TEST(IntervalProperty, BoundsMatchDirectedRounding) {
   const Interval p = Interval(x) * Interval(y);
   EXPECT_LE(p.lo(), Directed(FE_DOWNWARD, x, y, '*'));
   EXPECT_GE(p.hi(), Directed(FE_UPWARD, x, y, '*'));
+}
+
+// The inline operators (interval.hpp) against the out-of-line Boost.Interval
+// formulation they replaced (interval::reference), bit for bit: both bounds
+// and emptiness, on random intervals of every scale and on edge operands
+// (infinities, signed zeros, denormals, values near overflow, half-lines).
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+::testing::AssertionResult SameInterval(const Interval& got, const Interval& want) {
+  if (got.IsEmpty() == want.IsEmpty() && SameBits(got.lo(), want.lo()) && SameBits(got.hi(), want.hi())) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "inline " << got.ToString() << " (" << got.lo() << ", " << got.hi()
+                                       << ") != reference " << want.ToString() << " (" << want.lo() << ", " << want.hi()
+                                       << ")";
+}
+
+Interval EdgeInterval(Gen& g) {
+  constexpr double kMax = std::numeric_limits<double>::max();
+  constexpr double kDen = std::numeric_limits<double>::denorm_min();
+  constexpr double kMinNormal = std::numeric_limits<double>::min();
+  const double v[] = {0.0,       -0.0,        kDen,      -kDen,         3 * kDen, kMinNormal, -kMinNormal,
+                      1e-300,    -1e-300,     1e-160,    1e290,         -1e290,   1e300,      -1e300,
+                      kMax,      -kMax,       kInf,      -kInf,         1.0,      -1.0,       0.1,
+                      -0.1,      1.0 / 3.0,   kPi,       -kPi,          1e16,     -1e16,      4503599627370497.0,
+                      0x1p-1022, 0x1.8p-1070, 0x1p+1023, -0x1.fffp+1022};
+  const int n = static_cast<int>(std::size(v));
+  double a = v[Pick(g, n)], b = v[Pick(g, n)];
+  if (Pick(g, 4) == 0) a = RandomInterval(g).lo();  // mix edge and ordinary bounds
+  if (a > b) std::swap(a, b);
+  return Interval(a, b);
+}
+
+TEST(IntervalProperty, InlineOperatorsMatchReferenceBitForBit) {
+  Gen g(16);
+  int n = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const int kind = Pick(g, 3);
+    const Interval X = kind == 0 ? RandomInterval(g) : EdgeInterval(g);
+    const Interval Y = kind == 2 ? RandomInterval(g) : EdgeInterval(g);
+    const Interval Xe = Pick(g, 50) == 0 ? Interval::Empty() : X;  // empty operands too
+    const std::string what = "X=" + Xe.ToString() + " Y=" + Y.ToString();
+    ASSERT_TRUE(SameInterval(Xe + Y, reference::Add(Xe, Y))) << "+ " << what;
+    ASSERT_TRUE(SameInterval(Xe - Y, reference::Sub(Xe, Y))) << "- " << what;
+    ASSERT_TRUE(SameInterval(Xe * Y, reference::Mul(Xe, Y))) << "* " << what;
+    ASSERT_TRUE(SameInterval(Y * Xe, reference::Mul(Y, Xe))) << "* " << what;
+    ASSERT_TRUE(SameInterval(Xe / Y, reference::Div(Xe, Y))) << "/ " << what;
+    ASSERT_TRUE(SameInterval(Y / Xe, reference::Div(Y, Xe))) << "/ " << what;
+    ASSERT_TRUE(SameInterval(Sqr(Xe), reference::Sqr(Xe))) << "sqr " << what;
+    ASSERT_TRUE(SameInterval(Sqrt(Xe), reference::Sqrt(Xe))) << "sqrt " << what;
+    ASSERT_TRUE(SameInterval(Sqrt(Y), reference::Sqrt(Y))) << "sqrt " << what;
+    n += 9;
+  }
+  EXPECT_GE(n, 1000000);
+  // Hand-picked: 0 * inf widens to the whole line in both, inf - inf too,
+  // and the denormal products that the fma residual cannot tell.
+  EXPECT_TRUE(
+      SameInterval(Interval(0.0, 1.0) * Interval(1.0, kInf), reference::Mul(Interval(0.0, 1.0), Interval(1.0, kInf))));
+  EXPECT_TRUE(SameInterval(Interval(-1.0, 0.0) * Interval(-kInf, kInf), Interval::Entire()));
+  EXPECT_TRUE(SameInterval(Interval(kInf) - Interval(kInf), reference::Sub(Interval(kInf), Interval(kInf))));
+  const Interval d(std::numeric_limits<double>::denorm_min(), 1e-300);
+  EXPECT_TRUE(SameInterval(d * d, reference::Mul(d, d)));
+  EXPECT_TRUE(SameInterval(d / Interval(1e300), reference::Div(d, Interval(1e300))));
+  EXPECT_TRUE(SameInterval(Interval(-0.0, 4.0) / Interval(-0.0, 2.0),
+                           reference::Div(Interval(-0.0, 4.0), Interval(-0.0, 2.0))));
+  EXPECT_TRUE(SameInterval(Sqrt(Interval(-0.0, 2.0)), reference::Sqrt(Interval(-0.0, 2.0))));
 }
 
 TEST(IntervalHand, Arithmetic) {
