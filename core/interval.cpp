@@ -18,7 +18,18 @@ namespace bi = boost::numeric::interval_lib;
 // interval that contains zero. Switching the rounding mode around every
 // operation (rounded_arith_std) measured about ten times slower on x86-64
 // and would affect arithmetic outside this file under -O2.
-using namespace interval_rounding;
+// The policy keeps the rounding as it was before the operators were inlined
+// (branches on the error sign), so that the reference is independent of the
+// inline operators' selects.
+using interval_rounding::AddError;
+using interval_rounding::DivError;
+using interval_rounding::MulError;
+using interval_rounding::NextDown;
+using interval_rounding::NextUp;
+using interval_rounding::SqrtError;
+
+inline double Lower(double r, int err) { return err == 0 || err == 1 ? r : NextDown(r); }
+inline double Upper(double r, int err) { return err == 0 || err == -1 ? r : NextUp(r); }
 
 struct OutwardUlp {
   void init() {}
@@ -30,17 +41,41 @@ struct OutwardUlp {
   double conv_up(const U& v) {
     return static_cast<double>(v);
   }
-  double add_down(double x, double y) { return AddDown(x, y); }
-  double add_up(double x, double y) { return AddUp(x, y); }
-  double sub_down(double x, double y) { return SubDown(x, y); }
-  double sub_up(double x, double y) { return SubUp(x, y); }
-  double mul_down(double x, double y) { return MulDown(x, y); }
-  double mul_up(double x, double y) { return MulUp(x, y); }
-  double div_down(double x, double y) { return DivDown(x, y); }
-  double div_up(double x, double y) { return DivUp(x, y); }
+  double add_down(double x, double y) {
+    const double r = x + y;
+    return Lower(r, AddError(x, y, r));
+  }
+  double add_up(double x, double y) {
+    const double r = x + y;
+    return Upper(r, AddError(x, y, r));
+  }
+  double sub_down(double x, double y) { return add_down(x, -y); }
+  double sub_up(double x, double y) { return add_up(x, -y); }
+  double mul_down(double x, double y) {
+    const double r = x * y;
+    return Lower(r, MulError(x, y, r));
+  }
+  double mul_up(double x, double y) {
+    const double r = x * y;
+    return Upper(r, MulError(x, y, r));
+  }
+  double div_down(double x, double y) {
+    const double q = x / y;
+    return Lower(q, DivError(x, y, q));
+  }
+  double div_up(double x, double y) {
+    const double q = x / y;
+    return Upper(q, DivError(x, y, q));
+  }
   double median(double x, double y) { return (x + y) / 2; }
-  double sqrt_down(double x) { return SqrtDown(x); }
-  double sqrt_up(double x) { return SqrtUp(x); }
+  double sqrt_down(double x) {
+    const double r = std::sqrt(x);
+    return std::max(0.0, Lower(r, SqrtError(x, r)));
+  }
+  double sqrt_up(double x) {
+    const double r = std::sqrt(x);
+    return Upper(r, SqrtError(x, r));
+  }
   double int_down(double x) { return std::floor(x); }
   double int_up(double x) { return std::ceil(x); }
 };

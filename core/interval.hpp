@@ -188,8 +188,26 @@ inline int SqrtError(double x, double r) {
   return Sign((x - p) - pe);
 }
 
-inline double Lower(double r, int err) { return err == 0 || err == 1 ? r : NextDown(r); }
-inline double Upper(double r, int err) { return err == 0 || err == -1 ? r : NextUp(r); }
+// NextUp(x) if `step`, else x, with selects instead of branches: whether a
+// bound was rounded, and which way, is data-dependent, and a branch on it
+// was mispredicted about every other time (the inline operators' main cost).
+inline double NextUpIf(double x, bool step) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  const std::uint64_t positive = x > 0.0;
+  std::uint64_t n = b + 2 * positive - 1;  // one ulp up for x > 0, else one ulp down in magnitude
+  const std::uint64_t zero = x == 0.0;
+  n ^= (n ^ 1) & (0 - zero);                                                      // +-0 -> denorm_min
+  const std::uint64_t go = step & (x < std::numeric_limits<double>::infinity());  // +inf, NaN stay
+  b ^= (n ^ b) & (0 - go);
+  std::memcpy(&x, &b, sizeof b);
+  return x;
+}
+
+// The bound from r and its error sign (AddError etc.): r where r is already
+// on the safe side or exact, else one ulp outward.
+inline double Lower(double r, int err) { return -NextUpIf(-r, err == -1 || err == 2); }
+inline double Upper(double r, int err) { return NextUpIf(r, err > 0); }
 
 inline double AddDown(double x, double y) {
   const double r = x + y;
@@ -339,6 +357,11 @@ inline Interval Sqr(const Interval& x) {
   namespace r = interval_rounding;
   if (x.IsEmpty()) return x;
   const double xl = x.lo(), xu = x.hi();
+  if (xl == xu) {  // a point (or [-0, +0]): both bounds from one product and its error
+    const double p = xl * xl;
+    const int err = r::MulError(xl, xl, p);
+    return Interval::FromRounded(r::Lower(p, err), r::Upper(p, err));
+  }
   if (xu < 0.0) return Interval::FromRounded(r::MulDown(xu, xu), r::MulUp(xl, xl));
   if (xl > 0.0) return Interval::FromRounded(r::MulDown(xl, xl), r::MulUp(xu, xu));
   return Interval::FromRounded(0.0, -xl > xu ? r::MulUp(xl, xl) : r::MulUp(xu, xu));
