@@ -83,6 +83,50 @@ TEST(AgentController, SeesOnlyActiveAgentsWithinSensorRange) {
   EXPECT_FALSE(out.decision.obstacles[0].conflict);
 }
 
+// Tracks are kept exactly for the obstacles seen this step (one merge pass
+// over the id-ordered tracks and the step's id-ordered sightings): an
+// obstacle out of range for a step is re-acquired from scratch, the others
+// keep their velocity estimate, whatever the order the states arrive in.
+TEST(AgentController, AnObstacleOutOfSightLosesOnlyItsOwnTrack) {
+  const AgentSpec a = Spec({0, 0, 0}, {18, 0, 0}, {{300, 0, 0}});
+  AgentController c(0, a, AlgorithmConfig{}, 0.25, 2.0, 1);  // range 250 m
+  const AgentState own = InitialState(a, 0);
+  const Observed o1 = Other(1, {0, 150, 0}, {0, -18, 0});
+  const Observed o2_near = Other(2, {0, -150, 0}, {0, 18, 0});
+  const Observed o2_far = Other(2, {0, -260, 0}, {0, 18, 0});
+  const Observed o3 = Other(3, {150, 50, 0}, {-18, 0, 0});
+  const auto tracked = [](const StepOutput& out, std::uint32_t id) {
+    for (const ObstacleDecision& d : out.decision.obstacles) {
+      if (d.obstacle_id == id) return d.tracked ? 1 : 0;
+    }
+    return -1;  // not seen
+  };
+  StepOutput out = c.Step(own, {o3, o1, o2_near});
+  EXPECT_EQ(tracked(out, 1), 0);  // first sight of all three
+  EXPECT_EQ(tracked(out, 2), 0);
+  EXPECT_EQ(tracked(out, 3), 0);
+  out = c.Step(own, {o2_near, o3, o1});
+  EXPECT_EQ(tracked(out, 1), 1);
+  EXPECT_EQ(tracked(out, 2), 1);
+  EXPECT_EQ(tracked(out, 3), 1);
+  out = c.Step(own, {o3, o2_far, o1});  // 2 out of range: its track is dropped
+  EXPECT_EQ(tracked(out, 1), 1);
+  EXPECT_EQ(tracked(out, 2), -1);
+  EXPECT_EQ(tracked(out, 3), 1);
+  out = c.Step(own, {o1, o2_near});  // 2 back (from scratch), 3 gone
+  EXPECT_EQ(tracked(out, 1), 1);
+  EXPECT_EQ(tracked(out, 2), 0);
+  EXPECT_EQ(tracked(out, 3), -1);
+  out = c.Step(own, {o3, o2_near, o1});  // 3 back from scratch, 2 tracked again
+  EXPECT_EQ(tracked(out, 1), 1);
+  EXPECT_EQ(tracked(out, 2), 1);
+  EXPECT_EQ(tracked(out, 3), 0);
+  out = c.Step(own, {});  // nothing seen: every track dropped
+  EXPECT_TRUE(out.decision.obstacles.empty());
+  out = c.Step(own, {o1});
+  EXPECT_EQ(tracked(out, 1), 0);
+}
+
 TEST(AgentController, ResultDoesNotDependOnTheOrderStatesArriveIn) {
   const AgentSpec a = Spec({0, -200, 0}, {0, 18, 0}, {{0, 300, 0}});
   std::vector<Observed> others = {Other(4, {-150, 0, 0}, {18, 0, 0}), Other(1, {0, 150, 0}, {0, -18, 0}),

@@ -3,6 +3,7 @@
 #include "core/sensing.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,30 @@ TEST(MeasureObstacle, TruthLiesInTheThreeSigmaBoxesAtTheExpectedRate) {
   EXPECT_GT(inside, 0.985 * n);
   EXPECT_GT(radius_inside, 0.99 * n);
   EXPECT_LT(radius_inside, n + 1);
+}
+
+// The overload that takes the observer's rotation (computed once per step)
+// gives the same boxes bit for bit, and draws the same noise.
+TEST(MeasureObstacle, GivenRotationGivesTheSameBitsAndNoise) {
+  SensorConfig sensor;  // Table II
+  Rng a(11), b(11), pick(12);
+  for (int i = 0; i < 500; ++i) {
+    AgentState own = At({pick.Uniform() * 100, pick.Uniform() * 100, pick.Uniform() * 10}, pick.Uniform() * 6 - 3);
+    own.attitude_rad = Eigen::Vector3d(pick.Uniform() - 0.5, pick.Uniform() - 0.5, pick.Uniform() * 6 - 3);
+    AgentState other = At({200 * pick.Uniform() - 100, 200 * pick.Uniform() - 100, 20 * pick.Uniform()}, 1.0);
+    other.id = 1;
+    const ObstacleMeasurement m1 = MeasureObstacle(own, other, 2.5, sensor, a);
+    const ObstacleMeasurement m2 = MeasureObstacle(own, BodyToEnu(own.attitude_rad), other, 2.5, sensor, b);
+    const Interval* x1[4] = {&m1.relative_position_m.x, &m1.relative_position_m.y, &m1.relative_position_m.z,
+                             &m1.radius_m};
+    const Interval* x2[4] = {&m2.relative_position_m.x, &m2.relative_position_m.y, &m2.relative_position_m.z,
+                             &m2.radius_m};
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(std::memcmp(x1[k], x2[k], sizeof(Interval)), 0) << i << " " << k;
+    }
+    EXPECT_EQ(m1.true_range_m, m2.true_range_m);
+  }
+  EXPECT_EQ(a.NextU64(), b.NextU64());  // the same number of draws
 }
 
 TEST(MeasureOwn, BoxesAreTruthPlusNoisePlusMinusThreeSigma) {
