@@ -8,7 +8,8 @@
 // runs core::AgentController::Step and publishes state k+1. Serves runs one
 // after another until told to shut down. Exits by itself when the world is
 // gone: no tick for the adaptive deadline (core::LossDeadline over the tick
-// intervals, world_timeout_s while fast) or the world's tick writer lost.
+// intervals, world_timeout_s while fast), its participant gone, or its tick
+// writer's liveliness lapsed for longer than start_timeout_s.
 #pragma once
 
 #include <chrono>
@@ -34,9 +35,11 @@ struct AgentOptions {
   dds::NodeOptions node;
   int requested_slot = -1;       // --slot, -1 = any
   double world_timeout_s = 3.0;  // no tick for this long in a run: world lost
-  // Before a run's first tick the world waits up to its --start-timeout-s
-  // (10 s) for every agent's state 0: no tick for this long then is a lost world.
-  double start_timeout_s = 12.0;
+  // Before a run's first tick the world collects every agent's state 0 (it
+  // gives up on the missing ones when none came for its --start-timeout-s,
+  // 10 s): no tick for this long then is a lost world. 30 s: the start of a
+  // 128-agent run on a loaded 2-core machine took 16 s.
+  double start_timeout_s = 30.0;
   double ready_timeout_s = 5.0;  // wait this long for state readers to match
   bool persist = false;          // survive the world leaving (serve the next world)
 };

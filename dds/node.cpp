@@ -68,7 +68,9 @@ std::optional<int> Node::CheckWorld(WorldWatchdog& watchdog, const TickReader& t
       return kExitWorldLost;
     case WorldWatchdog::Verdict::kGone:
       log().error("the world is gone ({}): world lost, exiting",
-                  matched ? "its tick writer's liveliness lost" : "its participant left");
+                  matched ? "its tick writer's liveliness lapsed for more than " +
+                                fmt::format("{:.0f} s", watchdog.start_timeout_s())
+                          : std::string("its participant left"));
       return kExitWorldLost;
   }
   return std::nullopt;

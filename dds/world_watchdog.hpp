@@ -9,8 +9,12 @@
 //    the run's ticks: world_timeout_s while ticks come fast, 10 x the
 //    longest of the last 64 intervals on a slow (loaded, large) run, at most
 //    60 s; a slow machine is not a dead world;
-//  - once the pinned world's tick writer was seen matched and alive, it
-//    being unmatched or not alive any more means the world left;
+//  - once the pinned world's tick writer was seen matched and alive, its
+//    liveliness lapsed for longer than start_timeout_s means the world left.
+//    A shorter lapse does not: on a loaded machine the world's 1 s
+//    liveliness lapses while it lives (its 128 assignments of a 128-agent
+//    run took 11 s to send, and agents that took the lapse for a dead world
+//    left the run). In a run, the silence rule above decides first;
 //  - once the pinned world's participant was seen matched on any of the
 //    node's readers (ticks, assignments), it being matched on none any more
 //    means the world left, even if its tick writer never matched (a
@@ -31,7 +35,7 @@ class WorldWatchdog {
   enum class Verdict {
     kFine,
     kSilent,  // in a run and no tick for limit_s()
-    kGone,    // the pinned world's tick writer was alive and is not any more
+    kGone,    // the pinned world's participant left, or its tick writer's liveliness lapsed too long
   };
 
   WorldWatchdog(double world_timeout_s, double start_timeout_s);
@@ -55,6 +59,7 @@ class WorldWatchdog {
   bool ticked() const { return ticked_; }
   // The silence allowed now: the adaptive deadline once the run ticked, else start_timeout_s.
   double limit_s() const { return ticked_ ? deadline_.deadline_s() : start_timeout_s_; }
+  double start_timeout_s() const { return start_timeout_s_; }
 
   // `world_matched`: one of the node's readers (ticks, assignments) is
   // matched with the pinned prefix (false when nothing is pinned);
@@ -70,6 +75,8 @@ class WorldWatchdog {
   bool ticked_ = false;
   bool seen_alive_ = false;
   bool seen_matched_ = false;
+  bool lapsed_ = false;  // seen alive, now not alive, since lapsed_at_
+  Clock::time_point lapsed_at_{};
   Clock::time_point last_tick_at_{};
 };
 

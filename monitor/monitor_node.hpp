@@ -33,7 +33,7 @@ struct MonitorOptions {
   dds::NodeOptions node;
   std::string record_path;        // the SQLite run record (created or appended to)
   double world_timeout_s = 3.0;   // in a run, no tick for this long: world lost
-  double start_timeout_s = 12.0;  // the same before the run's first tick (the world's start phase)
+  double start_timeout_s = 30.0;  // the same before the run's first tick (the world's start phase)
   LiveFeed* live = nullptr;       // the live view (--live PORT), if any: fed every sample, event and complete step
 };
 

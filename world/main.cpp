@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--speed", options.speed, "real-time factor")->check(CLI::PositiveNumber);
   app.add_option("--join-timeout-s", options.join_timeout_s, "wait this long for the agents")
       ->check(CLI::PositiveNumber);
-  app.add_option("--start-timeout-s", options.start_timeout_s, "wait this long for every agent's state 0")
+  app.add_option("--start-timeout-s", options.start_timeout_s,
+                 "give up on the agents whose state 0 has not come when none came for this long")
       ->check(CLI::PositiveNumber);
   app.add_option("--lost-deadline-s", options.lost_deadline_s,
                  "declare an agent lost after this silence while steps are fast (the deadline's floor)")

@@ -129,7 +129,7 @@ void WorldNode::PublishEvents(std::uint64_t run_id, const std::vector<core::Even
 
 bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vector<std::uint32_t>& expect,
                         Clock::time_point deadline, std::vector<core::AgentState>& got,
-                        std::vector<std::uint32_t>& missing, std::vector<double>& compute_s) {
+                        std::vector<std::uint32_t>& missing, std::vector<double>& compute_s, double progress_s) {
   const std::uint32_t n = static_cast<std::uint32_t>(scenario_.agents.size());
   std::vector<bool> have(n, false);
   std::size_t remaining = expect.size();
@@ -152,6 +152,7 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
       got.push_back(dds::FromWire(s));
       compute_s[s.agent_id()] = s.compute_time_s();
       --remaining;
+      if (progress_s > 0.0) deadline = std::max(deadline, Clock::now() + Seconds(progress_s));
     });
     if (remaining == 0) break;
     if (stop().requested()) return false;

@@ -38,7 +38,7 @@ struct WorldOptions {
   bool realtime = false;
   double speed = 1.0;  // real-time factor (ticks every dt/speed)
   double join_timeout_s = 30.0;
-  double start_timeout_s = 10.0;  // for every agent's state 0 after assignment
+  double start_timeout_s = 10.0;  // give up on the missing state 0s when none came for this long
   // An active agent silent past the deadline is lost: lost_deadline_s while
   // steps are fast, lost_deadline_factor x the slowest of the last 64 steps
   // when the machine is slow, at most lost_deadline_max_s (core::LossDeadline).
@@ -67,10 +67,14 @@ class WorldNode {
   int RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, const std::vector<Peer>& monitors);
   // Waits for the states `step` of `expect` (agent ids); fills `got`. Ids
   // silent past `deadline` (or whose participant is gone) come back in
-  // `missing`. Returns false if interrupted.
+  // `missing`. With `progress_s` > 0 every state that comes moves the
+  // deadline to at least `progress_s` from then: the wait ends when none
+  // came for that long (state 0: the agents of a large run start over many
+  // seconds on a loaded machine, and are not lost while they keep coming).
+  // Returns false if interrupted.
   bool Collect(std::uint64_t run_id, std::uint64_t step, const std::vector<std::uint32_t>& expect,
                Clock::time_point deadline, std::vector<core::AgentState>& got, std::vector<std::uint32_t>& missing,
-               std::vector<double>& compute_s);
+               std::vector<double>& compute_s, double progress_s = 0.0);
   // `sensed` (hub delivery, step ticks only): the snapshot of step k.
   void PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s, const std::vector<std::uint32_t>& active,
                    wire::TickCommand command, const std::vector<core::SensedAgent>& sensed = {});

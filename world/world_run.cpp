@@ -68,7 +68,8 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
   // bit for bit (same scenario text, same seed).
   std::vector<std::uint32_t> all(n);
   for (std::uint32_t i = 0; i < n; ++i) all[i] = i;
-  if (!Collect(run_id, 0, all, Clock::now() + Seconds(options_.start_timeout_s), got, missing, compute_s)) {
+  if (!Collect(run_id, 0, all, Clock::now() + Seconds(options_.start_timeout_s), got, missing, compute_s,
+               options_.start_timeout_s)) {
     interrupted = true;
   }
   for (const auto& s : got) {
@@ -83,7 +84,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
     }
   }
   for (std::uint32_t id : missing) {
-    log().error("agent {} sent no state 0 within {:.1f} s", id, options_.start_timeout_s);
+    log().error("agent {} sent no state 0 (no agent's state 0 came for {:.1f} s)", id, options_.start_timeout_s);
     PublishEvents(run_id, {lockstep.MarkLost(id)});
     ++lost;
   }

@@ -90,7 +90,8 @@ TEST(Faults, AgentThatLeavesIsTheOnlyOneLost) {
   EXPECT_TRUE(nodes.WaitAll(10.0));
   EXPECT_EQ(monitor.exit_code(), 0);
   for (cli::ChildProcess* a : nodes.agents()) {
-    if (a != leaving) EXPECT_EQ(a->exit_code(), 0) << nodes.StderrOf(*a);
+    if (a == leaving) continue;
+    EXPECT_EQ(a->exit_code(), 0) << nodes.StderrOf(*a);
   }
 }
 

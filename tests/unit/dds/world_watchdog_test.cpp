@@ -74,13 +74,22 @@ TEST(WorldWatchdog, ASlowRunStretchesTheDeadlineAFastOneKeepsTheTimeout) {
   EXPECT_DOUBLE_EQ(w.limit_s(), 3.0) << "a new run forgets the last one's slowness";
 }
 
-TEST(WorldWatchdog, ThePinnedWritersLeavingIsLostOnlyOnceItWasSeenAlive) {
+TEST(WorldWatchdog, ThePinnedWritersLapseIsLostOnlyOnceItWasSeenAliveAndOnlyWhenLong) {
   WorldWatchdog w(3.0, 12.0);
   w.Pin("aa");
   EXPECT_EQ(w.Check(t0, false, 0), Verdict::kFine) << "not matched yet";
   EXPECT_EQ(w.Check(t0, true, 0), Verdict::kFine) << "matched, liveliness not asserted yet";
   EXPECT_EQ(w.Check(t0, true, 1), Verdict::kFine);
-  EXPECT_EQ(w.Check(t0, true, 0), Verdict::kGone) << "liveliness lost";
+  EXPECT_EQ(w.Check(t0, true, 0), Verdict::kFine) << "liveliness lapsed: a loaded world, not yet a dead one";
+  EXPECT_EQ(w.Check(t0 + seconds(12), true, 0), Verdict::kFine) << "lapsed for the start timeout, not more";
+  EXPECT_EQ(w.Check(t0 + seconds(13), true, 0), Verdict::kGone) << "lapsed for longer than the start timeout";
+  WorldWatchdog v(3.0, 12.0);
+  v.Pin("aa");
+  EXPECT_EQ(v.Check(t0, true, 1), Verdict::kFine);
+  EXPECT_EQ(v.Check(t0 + seconds(1), true, 0), Verdict::kFine) << "lapsed";
+  EXPECT_EQ(v.Check(t0 + seconds(10), true, 1), Verdict::kFine) << "alive again";
+  EXPECT_EQ(v.Check(t0 + seconds(20), true, 0), Verdict::kFine) << "a new lapse counts from its own start";
+  EXPECT_EQ(v.Check(t0 + seconds(33), true, 0), Verdict::kGone);
   WorldWatchdog u(3.0, 12.0);
   u.Pin("aa");
   EXPECT_EQ(u.Check(t0, true, 2), Verdict::kFine);
