@@ -26,14 +26,29 @@ std::vector<std::string> SlowRun() {
   return {"--monitors", "1", "--mode", "realtime", "--speed", "10", "--lost-deadline-s", "2", "--join-timeout-s", "20"};
 }
 
-TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
-  Nodes nodes("fault_agent_killed", UAVSIM_DOMAIN_FAULT_AGENT_KILLED);
+struct S3Run {
+  cli::ChildProcess& world;
+  cli::ChildProcess& monitor;
+};
+
+// A monitor, three agents and a world flying S3 slowly (SlowRun), 0.8 s
+// into the run (a failed start is an EXPECT failure: check HasFailure).
+S3Run StartS3IntoTheRun(Nodes& nodes) {
   cli::ChildProcess& monitor = nodes.StartMonitor();
   for (int i = 0; i < 3; ++i) nodes.StartAgent();
   cli::ChildProcess& world = nodes.StartWorld(Scenario("s3_concentric"), SlowRun());
-  const std::string world_err = nodes.dir() + "/world-4.err";
-  ASSERT_TRUE(WaitForText(world_err, "started", 20.0)) << nodes.StderrOf(world);
+  EXPECT_TRUE(WaitForText(nodes.dir() + "/world-4.err", "started", 20.0)) << nodes.StderrOf(world);
   std::this_thread::sleep_for(std::chrono::milliseconds(800));  // well into the run
+  return {world, monitor};
+}
+
+TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
+  Nodes nodes("fault_agent_killed", UAVSIM_DOMAIN_FAULT_AGENT_KILLED);
+  const S3Run run = StartS3IntoTheRun(nodes);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  cli::ChildProcess& world = run.world;
+  cli::ChildProcess& monitor = run.monitor;
+  const std::string world_err = nodes.dir() + "/world-4.err";
   cli::ChildProcess* victim = nodes.agents().front();
   const auto killed_at = Clock::now();
   victim->Signal(SIGKILL);
@@ -72,12 +87,10 @@ TEST(Faults, KilledAgentIsDeclaredLostAndTheRunCompletes) {
 // three were lost.)
 TEST(Faults, AgentThatLeavesIsTheOnlyOneLost) {
   Nodes nodes("fault_agent_left", UAVSIM_DOMAIN_FAULT_AGENT_LEFT);
-  cli::ChildProcess& monitor = nodes.StartMonitor();
-  for (int i = 0; i < 3; ++i) nodes.StartAgent();
-  cli::ChildProcess& world = nodes.StartWorld(Scenario("s3_concentric"), SlowRun());
-  const std::string world_err = nodes.dir() + "/world-4.err";
-  ASSERT_TRUE(WaitForText(world_err, "started", 20.0)) << nodes.StderrOf(world);
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));  // well into the run
+  const S3Run run = StartS3IntoTheRun(nodes);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  cli::ChildProcess& world = run.world;
+  cli::ChildProcess& monitor = run.monitor;
   cli::ChildProcess* leaving = nodes.agents()[1];
   leaving->Signal(SIGTERM);
 

@@ -25,6 +25,20 @@ ConeObstacle Obstacle(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double
   return o;
 }
 
+// 36 obstacles on a shell 12 m around the agent, all closing on it: every
+// candidate direction conflicts. `grown`: velocity boxes of different radii.
+std::vector<ConeObstacle> ClosingShell(bool grown) {
+  std::vector<ConeObstacle> obs;
+  for (int i = 0; i < 12; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      const Eigen::Vector3d dir = FlightDirection(0.5 * j, 2.0 * kPi * i / 12.0 + 0.1 * j);
+      obs.push_back(Obstacle(12.0 * dir, -6.0 * dir + Eigen::Vector3d(0.5 * i, 0, 0)));
+      if (grown) obs.back().velocity_radius_mps = 0.4 * i + 0.3 * (j + 1);
+    }
+  }
+  return obs;
+}
+
 AvoidanceConfig FullResponsibility() {
   AvoidanceConfig c;
   c.responsibility = Responsibility::kFull;
@@ -154,13 +168,7 @@ TEST(ChooseFreeHeading, FullyBlockedSetTakesTheLargestMargin) {
   // brute force over the grid.
   AvoidanceConfig c = FullResponsibility();
   const auto g = MakeCandidateGrid(c);
-  std::vector<ConeObstacle> obs;
-  for (int i = 0; i < 12; ++i) {
-    for (int j = -1; j <= 1; ++j) {
-      const Eigen::Vector3d dir = FlightDirection(0.5 * j, 2.0 * kPi * i / 12.0 + 0.1 * j);
-      obs.push_back(Obstacle(12.0 * dir, -6.0 * dir + Eigen::Vector3d(0.5 * i, 0, 0)));
-    }
-  }
+  const std::vector<ConeObstacle> obs = ClosingShell(false);
   const auto r = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
   ASSERT_FALSE(r.preferred_free);
   ASSERT_TRUE(r.blocked);
@@ -363,14 +371,7 @@ TEST(ChooseFreeHeading, MidpointClearanceTakesTheLargestMarginWithoutTheVelocity
   AvoidanceConfig c = FullResponsibility();
   c.blocked_choice = BlockedChoice::kMidpointClearance;
   const auto g = MakeCandidateGrid(c);
-  std::vector<ConeObstacle> obs;
-  for (int i = 0; i < 12; ++i) {
-    for (int j = -1; j <= 1; ++j) {
-      const Eigen::Vector3d dir = FlightDirection(0.5 * j, 2.0 * kPi * i / 12.0 + 0.1 * j);
-      obs.push_back(Obstacle(12.0 * dir, -6.0 * dir + Eigen::Vector3d(0.5 * i, 0, 0)));
-      obs.back().velocity_radius_mps = 0.4 * i + 0.3 * (j + 1);
-    }
-  }
+  const std::vector<ConeObstacle> obs = ClosingShell(true);
   const auto r = ChooseFreeHeading(obs, g, kEast, 18, 0.0, 0.0, c);
   ASSERT_FALSE(r.preferred_free);
   ASSERT_TRUE(r.blocked);
