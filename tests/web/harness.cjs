@@ -5,7 +5,14 @@
 const { spawn } = require('node:child_process');
 const net = require('node:net');
 
-function sleep(ms) { return new Promise((r) => setTimeout(r, ms)); }
+// An unref'd sleep does not keep the process alive once all else is done
+// (a timeout raced against something that usually wins first).
+function sleep(ms, { unref = false } = {}) {
+  return new Promise((r) => {
+    const t = setTimeout(r, ms);
+    if (unref) t.unref();
+  });
+}
 
 async function waitForPort(port, timeoutMs) {
   const until = Date.now() + timeoutMs;
@@ -35,7 +42,7 @@ function startRun({ uavsim, scenario, port, domain, record, extra = [] }) {
     // uavsim stops the processes it started; if it does not, its process
     // group (it and they) is killed.
     try { process.kill(child.pid, 'SIGTERM'); } catch (e) { /* gone */ }
-    const done = await Promise.race([exited.then(() => true), sleep(8000).then(() => false)]);
+    const done = await Promise.race([exited.then(() => true), sleep(8000, { unref: true }).then(() => false)]);
     if (!done) {
       try { process.kill(-child.pid, 'SIGKILL'); } catch (e) { /* gone */ }
     }

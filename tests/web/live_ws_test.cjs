@@ -5,13 +5,16 @@
 // message-data frames (subscription id, simulated time) and their JSON,
 // sees time advance, and gets nothing more after unsubscribing. A client
 // without the subprotocol is refused, and the page is served over HTTP.
-// Meanwhile a second client subscribes to every channel and never reads:
+// Meanwhile a second client (stalled_client.py, with a small fixed receive
+// buffer) subscribes to every channel and never reads:
 // the run must still end with the state hash of the same scenario run in
 // process, and the monitor must report frames dropped for that client.
 // Usage: node live_ws_test.cjs UAVSIM SCENARIO PORT DOMAIN
 'use strict';
 const assert = require('node:assert/strict');
 const http = require('node:http');
+const path = require('node:path');
+const { spawn } = require('node:child_process');
 const WebSocket = require('ws');
 const { sleep, waitForPort, startRun, deadline } = require('./harness.cjs');
 
@@ -91,13 +94,16 @@ async function main() {
       JSON.parse(c.schema);
     }
 
-    // The stalled client: subscribes to everything, then stops reading.
-    const stalled = new WebSocket(`ws://127.0.0.1:${port}/`, ['foxglove.websocket.v1']);
-    await new Promise((resolve, reject) => { stalled.once('open', resolve); stalled.once('error', reject); });
-    stalled.send(JSON.stringify({ op: 'subscribe',
-      subscriptions: [...channels.values()].map((c, i) => ({ id: 100 + i, channelId: c.id })) }));
-    await sleep(200);
-    stalled._socket.pause();
+    // The stalled client: subscribes to everything, then stops reading, with
+    // a small fixed receive buffer (stalled_client.py) so that it falls
+    // behind whatever the kernel's buffer autotuning would allow.
+    const stalled = spawn('python3', [path.join(__dirname, 'stalled_client.py'), String(port),
+      [...channels.values()].map((c) => c.id).join(',')], { stdio: ['ignore', 'pipe', 'inherit'] });
+    process.on('exit', () => { try { stalled.kill('SIGKILL'); } catch (e) { /* gone */ } });
+    await new Promise((resolve, reject) => {
+      stalled.stdout.once('data', resolve);
+      stalled.once('exit', (code) => reject(new Error(`stalled_client.py exited ${code} before subscribing`)));
+    });
 
     const subs = { frame: 7, scene: 8, agent: 9 };
     ws.send(JSON.stringify({ op: 'subscribe', subscriptions: [
@@ -143,7 +149,7 @@ async function main() {
     assert.equal(after, before, 'no message data after unsubscribe');
     ws.close();
     // The run goes on to its end despite the stalled client.
-    const code = await Promise.race([run.exited, sleep(60000).then(() => 'still running')]);
+    const code = await Promise.race([run.exited, sleep(60000, { unref: true }).then(() => 'still running')]);
     assert.equal(code, 0, `the run ends by itself (exit ${code})\n${run.log()}`);
     const hash = /state hash: ([0-9a-f]{16})/.exec(run.log());
     assert.ok(hash, `a state hash\n${run.log()}`);
@@ -152,7 +158,7 @@ async function main() {
     assert.ok(stats, `the monitor reports the live view\n${run.log()}`);
     assert.ok(Number(stats[4]) > 0, 'frames dropped for the stalled client (it did fall behind)');
     assert.ok(Number(stats[2]) > 0 && Number(stats[2]) <= Number(stats[1]), 'steps shown');
-    stalled.terminate();
+    stalled.kill('SIGTERM');
     console.log(`${stats[0]}`);
     console.log(`live ws ok: ${channels.size} channels, ${frames.length} frames, last step ${last.msg.step} ` +
                 `(t = ${last.msg.time_s} s), ${last.msg.agents.length} agents`);
