@@ -9,6 +9,7 @@
 #include "core/simulator.hpp"
 #include "dds/conversions.hpp"
 #include "dds/guid.hpp"
+#include "dds/instance_filter.hpp"
 #include "dds/profiles.hpp"
 #include "loader/scenario_loader.hpp"
 
@@ -55,7 +56,12 @@ AgentNode::AgentNode(AgentOptions options)
   dds::Participant& p = node_.participant();
   dds::Wakeup* w = &node_.wakeup();
   // Readers first: by the time the world sees our join, they exist.
-  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
+  // Only our own assignment: the world's writer then sends each agent its
+  // own (writer-side filtering) instead of every assignment, scenario text
+  // and all, to every agent (N^2 x the scenario at a run's start).
+  const dds::ContentFilter own_assignment{
+      dds::kInstanceFilterClass, dds::kInstanceFilterExpression, {node_.instance_id()}};
+  assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w, &own_assignment);
   tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w);
   // No state reader until a peer-to-peer run needs one: with hub delivery
   // every state sample would still be delivered to it (N^2 a step).

@@ -12,6 +12,7 @@ add_library(uavsim_dds STATIC
   profiles.cpp
   qos_log.cpp
   participant.cpp
+  instance_filter.cpp
   discovery.cpp
   security.cpp
   lossy_transport.cpp

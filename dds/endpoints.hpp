@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -63,10 +64,22 @@ class MatchSet {
   std::map<std::string, int> by_prefix_;
 };
 
+// A reader's content filter: an expression of the filter class with
+// parameters %0, %1, ... (dds/instance_filter.hpp: the one class uavsim uses).
+struct ContentFilter {
+  std::string filter_class;
+  std::string expression;
+  std::vector<std::string> parameters;
+};
+
 template <typename T, typename PubSubType>
 class Writer : public eprosima::fastdds::dds::DataWriterListener {
  public:
-  Writer(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr)
+  // `filtered_readers`: how many matched readers with a content filter this
+  // writer evaluates the filter for (writer-side filtering; Fast DDS's
+  // default is 32, the readers beyond get every sample and filter it
+  // themselves). Writer-side filtering needs a writer of infinite liveliness.
+  Writer(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr, std::size_t filtered_readers = 0)
       : participant_(participant), topic_(topic), wakeup_(wakeup) {
     using namespace eprosima::fastdds::dds;
     Topic* t = participant.GetTopic(topic, TypeSupport(new SafePubSubType<PubSubType>()));
@@ -77,6 +90,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
       qos.data_sharing().off();
       ScaleLiveliness(qos.liveliness(), participant.loss_scale());
     }
+    if (filtered_readers > 0) qos.writer_resource_limits().reader_filters_allocation.maximum = filtered_readers;
     writer_ = CheckCreated(participant.publisher()->create_datawriter(t, qos, this, StatusMask::all()),
                            "create_datawriter(" + TopicName(topic) + ")");
     participant.log().debug("writer {}: {}", TopicName(topic), DescribeWriterQos(writer_->get_qos()));
@@ -129,10 +143,15 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
 template <typename T, typename PubSubType>
 class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  Reader(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr)
+  // With a `filter`, the reader reads a content filtered topic on `topic`
+  // (Participant::FilteredTopic): only samples that pass it.
+  Reader(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr,
+         const ContentFilter* filter = nullptr)
       : participant_(participant), topic_(topic), wakeup_(wakeup) {
     using namespace eprosima::fastdds::dds;
-    Topic* t = participant.GetTopic(topic, TypeSupport(new SafePubSubType<PubSubType>()));
+    Topic* related = participant.GetTopic(topic, TypeSupport(new SafePubSubType<PubSubType>()));
+    TopicDescription* t = related;
+    if (filter) t = participant.FilteredTopic(related, filter->expression, filter->parameters, filter->filter_class);
     DataReaderQos qos;
     CheckRc(participant.subscriber()->get_datareader_qos_from_profile(ReaderProfile(topic), qos),
             "get_datareader_qos_from_profile(" + ReaderProfile(topic) + ")");

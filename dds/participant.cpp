@@ -6,6 +6,7 @@
 #include "dds/dds_error.hpp"
 #include "dds/discovery.hpp"
 #include "dds/guid.hpp"
+#include "dds/instance_filter.hpp"
 #include "dds/lossy_transport.hpp"
 #include "dds/profiles.hpp"
 #include "dds/qos_log.hpp"
@@ -73,6 +74,10 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
   try {
     publisher_ = CheckCreated(participant_->create_publisher(PUBLISHER_QOS_DEFAULT), "create_publisher");
     subscriber_ = CheckCreated(participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT), "create_subscriber");
+    // Before any endpoint: a writer evaluates the filters of the readers it
+    // matches with the factories registered then.
+    CheckRc(participant_->register_content_filter_factory(kInstanceFilterClass, &InstanceFilterFactory::Get()),
+            std::string("register_content_filter_factory(") + kInstanceFilterClass + ")");
   } catch (...) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
@@ -85,6 +90,11 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
 Participant::~Participant() {
   // Endpoints (Writer/Reader) are deleted by their owners before this runs;
   // delete_contained_entities catches anything left.
+  for (ContentFilteredTopic* t : filtered_topics_) {
+    if (const auto rc = participant_->delete_contentfilteredtopic(t); rc != ReturnCode_t::RETCODE_OK) {
+      log_.warn("participant teardown: delete_contentfilteredtopic {}", ReturnCodeName(rc));
+    }
+  }
   const auto rc1 = participant_->delete_contained_entities();
   const auto rc2 = DomainParticipantFactory::get_instance()->delete_participant(participant_);
   if (rc1 != ReturnCode_t::RETCODE_OK || rc2 != ReturnCode_t::RETCODE_OK) {
@@ -104,6 +114,17 @@ Topic* Participant::GetTopic(const std::string& short_name, TypeSupport type) {
                    "create_topic(" + TopicName(short_name) + ")");
   topics_.emplace(short_name, topic);
   return topic;
+}
+
+ContentFilteredTopic* Participant::FilteredTopic(Topic* topic, const std::string& expression,
+                                                 const std::vector<std::string>& parameters,
+                                                 const std::string& filter_class) {
+  const std::string name = topic->get_name() + "/filtered/" + std::to_string(filtered_topics_.size());
+  ContentFilteredTopic* t =
+      CheckCreated(participant_->create_contentfilteredtopic(name, topic, expression, parameters, filter_class.c_str()),
+                   "create_contentfilteredtopic(" + name + ", \"" + expression + "\")");
+  filtered_topics_.push_back(t);
+  return t;
 }
 
 }  // namespace uavsim::dds

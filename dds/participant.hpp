@@ -8,11 +8,13 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <spdlog/logger.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -47,6 +49,16 @@ class Participant {
 
   // The topic "uavsim/<short_name>" of type `type`, created on first use.
   eprosima::fastdds::dds::Topic* GetTopic(const std::string& short_name, eprosima::fastdds::dds::TypeSupport type);
+  // A content filtered topic on `topic`, filter class `filter_class` (e.g.
+  // kInstanceFilterClass; Fast DDS's DDSSQL needs TypeObjects we lack):
+  // its readers announce the filter, and Fast DDS writers that can evaluate
+  // it do (writer-side filtering: a sample the reader does not want is not
+  // sent to it); the reader filters what still comes. Deleted with the
+  // participant, after the readers that use it.
+  eprosima::fastdds::dds::ContentFilteredTopic* FilteredTopic(eprosima::fastdds::dds::Topic* topic,
+                                                              const std::string& expression,
+                                                              const std::vector<std::string>& parameters,
+                                                              const std::string& filter_class);
 
  private:
   spdlog::logger& log_;
@@ -57,6 +69,7 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<eprosima::fastdds::dds::ContentFilteredTopic*> filtered_topics_;
   // Logs remote participants coming and going (debug) and leases that
   // expired (info: under load, a lapsed lease is the first sign of a peer
   // that will not match).

@@ -8,6 +8,10 @@
 
 namespace uavsim::dds {
 
+// Agents one world can assign: the assign profile's max_instances (one
+// instance per agent) and the bound of Assign::slot_participants.
+inline constexpr std::size_t kMaxAssignedAgents = 256;
+
 using JoinWriter = Writer<wire::Join, wire::JoinPubSubType>;
 using JoinReader = Reader<wire::Join, wire::JoinPubSubType>;
 using AssignWriter = Writer<wire::Assign, wire::AssignPubSubType>;

@@ -40,7 +40,10 @@ WorldNode::WorldNode(core::Scenario scenario, WorldOptions options)
   }
   dds::Participant& p = node_.participant();
   dds::Wakeup* w = &node_.wakeup();
-  assign_writer_ = std::make_unique<dds::AssignWriter>(p, dds::kAssignTopic, w);
+  // Evaluates every agent's content filter (its own instance id) for as
+  // many agents as a world can assign: each assignment goes to its agent
+  // (and the monitors, which read them all), not to every agent.
+  assign_writer_ = std::make_unique<dds::AssignWriter>(p, dds::kAssignTopic, w, dds::kMaxAssignedAgents);
   tick_writer_ = std::make_unique<dds::TickWriter>(p, dds::kTickTopic, w);
   event_writer_ = std::make_unique<dds::EventWriter>(p, dds::kEventTopic, w);
   outcome_writer_ = std::make_unique<dds::OutcomeWriter>(p, dds::kOutcomeTopic, w);

@@ -38,6 +38,7 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
   std::vector<std::string> state_readers{node_.participant().prefix()};
   for (const auto& m : monitors) state_readers.push_back(m.prefix);
   if (!options_.hub_delivery) state_readers.insert(state_readers.end(), slot_prefix_.begin(), slot_prefix_.end());
+  const auto assign_start = Clock::now();
   for (std::size_t i = 0; i < agents.size(); ++i) {
     wire::Assign a;
     a.instance_id(agents[i].instance_id);
@@ -55,6 +56,8 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
     log().info("run {:016x}: slot {} ('{}') -> {}", run_id, plan[i], scenario_.agents[plan[i]].name,
                agents[i].instance_id);
   }
+  log().info("run {:016x}: {} assignments written in {:.3f} s", run_id, agents.size(),
+             std::chrono::duration<double>(Clock::now() - assign_start).count());
 
   const std::vector<core::AgentState> initial = core::InitialStates(scenario_, seed, options_.perturb);
   core::Lockstep lockstep(scenario_, seed, initial);

@@ -46,7 +46,7 @@ void RogueRun(const std::string& name, int domain, bool p2p) {
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
   const long separation_rows = SeparationRows(scenario, reference);
 
-  Nodes nodes("rogue_" + name, domain);
+  Nodes nodes("rogue_" + name + (p2p ? "_p2p" : ""), domain);
   cli::ChildProcess& monitor = nodes.StartMonitor();
   for (std::size_t i = 0; i < scenario.agents.size(); ++i) nodes.StartAgent();
   cli::ChildProcess& rogue = nodes.StartProgram(
