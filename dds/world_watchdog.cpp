@@ -22,7 +22,7 @@ void WorldWatchdog::Forget() {
   pinned_.clear();
   seen_alive_ = false;
   seen_matched_ = false;
-  lapsed_ = false;
+  lapsed_at_.reset();
 }
 
 void WorldWatchdog::RunStarted(Clock::time_point now) {
@@ -45,15 +45,12 @@ WorldWatchdog::Verdict WorldWatchdog::Check(Clock::time_point now, bool world_ma
   if (in_run_ && now - last_tick_at_ > std::chrono::duration<double>(limit_s())) return Verdict::kSilent;
   if (seen_matched_ && !world_matched) return Verdict::kGone;  // its participant left
   if (!seen_alive_ || alive_writers > 0) {
-    lapsed_ = false;
+    lapsed_at_.reset();
     return Verdict::kFine;
   }
-  if (!lapsed_) {
-    lapsed_ = true;
-    lapsed_at_ = now;
-  }
+  if (!lapsed_at_) lapsed_at_ = now;
   // its tick writer's liveliness lost, for longer than a loaded world's lapse
-  if (now - lapsed_at_ > std::chrono::duration<double>(start_timeout_s_)) return Verdict::kGone;
+  if (now - *lapsed_at_ > std::chrono::duration<double>(start_timeout_s_)) return Verdict::kGone;
   return Verdict::kFine;
 }
 

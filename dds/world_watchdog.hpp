@@ -23,6 +23,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "core/loss_deadline.hpp"
@@ -75,8 +76,7 @@ class WorldWatchdog {
   bool ticked_ = false;
   bool seen_alive_ = false;
   bool seen_matched_ = false;
-  bool lapsed_ = false;  // seen alive, now not alive, since lapsed_at_
-  Clock::time_point lapsed_at_{};
+  std::optional<Clock::time_point> lapsed_at_;  // seen alive, not alive since then
   Clock::time_point last_tick_at_{};
 };
 
