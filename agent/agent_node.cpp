@@ -113,7 +113,10 @@ std::uint64_t AgentNode::StatesNeeded() const {
 
 void AgentNode::HandleAssigns() {
   assign_reader_->TakeAll([&](const wire::Assign& a, const eprosima::fastdds::dds::SampleInfo& info) {
-    if (a.instance_id() != node_.instance_id()) return;  // someone else's
+    if (a.instance_id() != node_.instance_id()) {  // someone else's: the reader's filter should have kept it out
+      log().warn("assignment for {} passed this agent's instance filter: ignored", a.instance_id());
+      return;
+    }
     if (served_runs_.count(a.run_id()) != 0) return;
     if (run_) {
       log().warn("assignment to run {:016x} while in run {:016x}: ignored", a.run_id(), run_->run_id);

@@ -33,6 +33,13 @@ void ExpectSameHash(const std::string& name, int domain) {
 
   // Agents and monitor leave on the world's shutdown command.
   EXPECT_TRUE(nodes.WaitAll(10.0)) << "processes still running 10 s after the world";
+  // Each agent took its own assignment and no other: its reader filters on
+  // its instance id (the world's writer also evaluates that filter).
+  for (cli::ChildProcess* a : nodes.agents()) {
+    const std::string err = nodes.StderrOf(*a);
+    EXPECT_NE(err.find("assigned slot"), std::string::npos) << err;
+    EXPECT_EQ(err.find("passed this agent's instance filter"), std::string::npos) << err;
+  }
   EXPECT_EQ(monitor.exit_code(), 0) << nodes.StderrOf(monitor);
   // The monitor's record: complete, every state bit for bit, one separation
   // row per pair active at each step, as the reference run's states give.
