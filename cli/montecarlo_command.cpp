@@ -105,7 +105,7 @@ core::RunSummary RunOne(const core::Scenario& s, std::uint64_t seed, bool pertur
   o.keep_states = !record.empty();
   o.keep_decisions = !record.empty();
   o.perturb = perturb;
-  o.now_us = ThreadCpuNowUs;
+  o.now_us = NowUs;
   const core::RunResult r = core::RunInProcess(s, seed, o, [&](const core::StepRecord& rec) {
     if (rec.step == 0) return;
     for (std::size_t a = 0; a < rec.compute_us.size(); ++a) {

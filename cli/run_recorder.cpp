@@ -1,6 +1,6 @@
 #include "cli/run_recorder.hpp"
 
-#include <ctime>
+#include <chrono>
 #include <stdexcept>
 
 #include "cli/summary.hpp"
@@ -18,17 +18,15 @@ record::WriterOptions WriterOptions() {
 
 }  // namespace
 
-double ThreadCpuNowUs() {
-  timespec t{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+double SteadyNowUs() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 RunRecorder::RunRecorder(const std::string& record_path, const core::Scenario& scenario, std::uint64_t seed,
                          core::RunOptions& options)
     : scenario_(scenario), seed_(seed), writer_(record_path, WriterOptions()) {
   options.keep_decisions = true;
-  options.now_us = ThreadCpuNowUs;
+  options.now_us = SteadyNowUs;
   record::RunInfo info;
   info.config_yaml = loader::ScenarioToYaml(scenario);
   info.seed = seed;

@@ -47,9 +47,7 @@ class RunRecorder {
   std::vector<core::AgentState> previous_;
 };
 
-// This thread's CPU time in microseconds, for core::RunOptions::now_us: an
-// agent step's compute time, without the time the process waited for a core
-// on a loaded machine (a step preempted for 50 ms still took ~10 us).
-double ThreadCpuNowUs();
+// The steady clock in microseconds, for core::RunOptions::now_us.
+double SteadyNowUs();
 
 }  // namespace uavsim::cli

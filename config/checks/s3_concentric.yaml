@@ -12,9 +12,10 @@ min_clearance_m:
 waypoints_reached_by_s: 36
 end_reason: all_arrived
 state_hash: "c78e8054d2b4d752"
-# An agent step takes 5-70 us of thread CPU time here (the time a preempted
-# process waits for a core is not counted: in wall time a step can pass 50 ms
-# with ctest jobs in parallel). 50 ms, a fifth of the real-time budget
-# dt = 250 ms, still catches a runaway step.
+# An agent step takes 5-70 us here. A distributed record holds the agent
+# thread's CPU time (a preempted agent process's wait for a core is not
+# counted), an in-process record wall time, where a few steps reach 2 ms
+# when ctest runs jobs in parallel. 50 ms, a fifth of the real-time budget
+# dt = 250 ms, leaves room for that and still catches a runaway step.
 max_compute_us_per_step: 50000
 max_collided_runs: 0
