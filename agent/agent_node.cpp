@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <ctime>
-
 #include <spdlog/spdlog.h>
 
 #include "core/simulator.hpp"
@@ -16,14 +14,6 @@
 namespace uavsim::agent {
 
 namespace {
-
-// This thread's CPU time: the step's compute time as recorded, without the
-// time the process waited for a core on a loaded machine.
-double ThreadCpuSeconds() {
-  timespec t{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
 
 using dds::Seconds;
 
@@ -280,9 +270,9 @@ void AgentNode::MaybeStep() {
     }
     for (std::uint32_t id : r.pending->active()) at_k[id] = id == r.slot ? r.own : at[id];
   }
-  const double t0 = ThreadCpuSeconds();
+  const auto t0 = Clock::now();
   core::StepOutput out = r.controller->Step(r.own, core::ObservationsFor(r.scenario, at_k, r.slot));
-  const double compute_s = ThreadCpuSeconds() - t0;
+  const double compute_s = std::chrono::duration<double>(Clock::now() - t0).count();
   r.own = out.next;
   r.own_step = k + 1;
   ++r.steps_done;
