@@ -73,6 +73,24 @@ ring_yaml() {
   }'
 }
 
+# Removes the Fast DDS files in /dev/shm that the run on domain $1 left (its
+# processes have all exited): the domain's ports (7400 + 250 * domain ..
+# + 249), and shared-memory segments whose lock file ("_el") nobody holds
+# (the rules of cli/shm_cleanup.hpp, which `uavsim run` applies). Killed
+# processes leave them behind, and thousands of them slowed later runs.
+clean_shm() {
+  local lo=$((7400 + 250 * $1)) f p
+  for f in /dev/shm/fastrtps_port* /dev/shm/sem.fastrtps_port*; do
+    [ -e "$f" ] || continue
+    p=${f##*fastrtps_port}; p=${p%%[!0-9]*}
+    if [ -n "$p" ] && [ "$p" -ge "$lo" ] && [ "$p" -le $((lo + 249)) ]; then rm -f "$f"; fi
+  done
+  for f in /dev/shm/fastrtps_[0-9a-f]*_el; do
+    [ -e "$f" ] || continue
+    if flock -n "$f" true 2>/dev/null; then rm -f "${f%_el}" "$f"; fi
+  done
+}
+
 median() { sort -g | awk '{ a[NR] = $1 } END { if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 
 # Seconds since midnight of an HH:MM:SS.mmm log time stamp.
@@ -140,6 +158,7 @@ for n in $NS; do
     for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
     for p in "${PIDS[@]}"; do wait "$p" 2>/dev/null || true; done
     PIDS=()
+    clean_shm "$d"
     d=$((DOMAIN_BASE + (d - DOMAIN_BASE + 1) % DOMAIN_COUNT))
   done
   dds=$(printf "%s\n" "${dds_rates[@]}" | median)
