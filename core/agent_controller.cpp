@@ -141,6 +141,7 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
           if (!point) {
             k.position_radius_m = BoxRadius(m.relative_position_m);
             k.velocity_radius_mps = BoxRadius(*c);
+            if (ac.cone_growth_limit_s > 0.0) k.growth_limit_s = ac.cone_growth_limit_s;
           }
           cones.push_back(k);
           cone_index.push_back(out.decision.obstacles.size());

@@ -38,6 +38,9 @@ struct EstimatorConfig {
   VelocityEstimatorMode mode = VelocityEstimatorMode::kSetMembership;
   int window_samples = 4;             // m: difference over m steps (set-membership)
   double rel_accel_bound_mps2 = 4.0;  // bound on the relative acceleration, per axis
+  // > window_samples: intersect the boxes of every window 1..max_window_samples
+  // (each an enclosure under the same bound); 0 = window_samples alone.
+  int max_window_samples = 0;
 };
 
 enum class AvoidanceMode {
@@ -157,6 +160,10 @@ struct AvoidanceConfig {
   double passing_rule_angle_rad = 0.0;
   double passing_rule_margin_m = 1e6;
   BlockedChoice blocked_choice = BlockedChoice::kLeastIntrusion;
+  // The free-heading cones' safe radius grows with the velocity box's radius
+  // for at most this long (s), then stays: 0 = over the whole cone horizon
+  // (every member of the boxes covered). Not an enclosure beyond the limit.
+  double cone_growth_limit_s = 0.0;
   // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
   double orca_horizon_s = 10.0;
 };

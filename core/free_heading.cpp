@@ -116,11 +116,13 @@ namespace {
 // horizon. So the margin over the turn lag of a candidate, flown at the
 // current velocity, is set up once per obstacle and step.
 struct MarginSetup {
-  Eigen::Vector3d s = Eigen::Vector3d::Zero();  // mid [S]
-  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // obstacle relative to the agent
-  double r0 = 0.0;                              // R + rho_S
-  double a = 0.0;                               // rho_v
-  double t_min = 0.0;                           // stationary point of f; +inf if f never rises
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();                    // mid [S]
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();                    // obstacle relative to the agent
+  double r0 = 0.0;                                                // R + rho_S
+  double a = 0.0;                                                 // rho_v
+  double t_min = 0.0;                                             // stationary point of f; +inf if f never rises
+  double t_closest = 0.0;                                         // closest approach of s + u t
+  double growth_limit = std::numeric_limits<double>::infinity();  // the growth a t stops here
 };
 
 MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
@@ -137,7 +139,9 @@ MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_veloci
   // x = a d / sqrt(|u|^2 (|u|^2 - a^2)). If |u| <= a, f never rises: t = T.
   const double uu = m.u.squaredNorm();
   const double a = m.a;
+  m.growth_limit = o.growth_limit_s;
   m.t_min = std::numeric_limits<double>::infinity();
+  if (m.growth_limit < std::numeric_limits<double>::infinity() && uu > 1e-18) m.t_closest = -m.s.dot(m.u) / uu;
   if (uu > a * a && uu > 1e-18) {
     const double su = m.s.dot(m.u);
     const double tc = -su / uu;
@@ -149,8 +153,32 @@ MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_veloci
 
 double MarginOver(const MarginSetup& m, double horizon_s) {
   const double T = std::max(0.0, horizon_s);
-  const double t = std::clamp(m.t_min, 0.0, T);  // +inf gives T
-  return (m.s + m.u * t).norm() - (m.r0 + m.a * t);
+  if (!(m.growth_limit < T)) {
+    const double t = std::clamp(m.t_min, 0.0, T);  // +inf gives T
+    return (m.s + m.u * t).norm() - (m.r0 + m.a * t);
+  }
+  // Growing up to the limit L, then a constant radius: the least of the
+  // convex part's minimum over [0, L] and the closest approach in [L, T].
+  const double L = std::max(0.0, m.growth_limit);
+  const double t1 = std::clamp(m.t_min, 0.0, L);
+  const double t2 = std::clamp(m.t_closest, L, T);
+  return std::min((m.s + m.u * t1).norm() - (m.r0 + m.a * t1), (m.s + m.u * t2).norm() - (m.r0 + m.a * L));
+}
+
+// The obstacle as the agent sees it after flying its current velocity for
+// lag_s: moved, its position box grown by the velocity box over the lag
+// (up to the growth limit), the rest of the limit left.
+ConeObstacle AfterLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps, double lag_s) {
+  ConeObstacle later = o;
+  later.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag_s;
+  if (o.growth_limit_s < std::numeric_limits<double>::infinity()) {
+    const double grown = std::clamp(lag_s, 0.0, std::max(0.0, o.growth_limit_s));
+    later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * grown;
+    later.growth_limit_s = o.growth_limit_s - grown;
+  } else {
+    later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag_s;
+  }
+  return later;
 }
 
 }  // namespace
@@ -166,9 +194,7 @@ double ConflictMarginWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_v
   const double lag = std::min(lag_s, horizon_s);
   const double m1 = ConflictMargin(o, own_velocity_mps, own_velocity_mps, lag);
   if (lag >= horizon_s) return m1;
-  ConeObstacle later = o;
-  later.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag;
-  later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag;
+  const ConeObstacle later = AfterLag(o, own_velocity_mps, lag);
   return std::min(m1, ConflictMargin(later, own_velocity_mps, candidate_velocity_mps, horizon_s - lag));
 }
 
@@ -263,9 +289,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       partial = true;
       return m1;
     }
-    ConeObstacle later = o;
-    later.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag;
-    later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag;
+    const ConeObstacle later = AfterLag(o, own_velocity_mps, lag);
     return std::min(m1, ConflictMargin(later, own_velocity_mps, v, horizon - lag));
   };
   const auto blocks = [](double m) { return m <= 0.0; };

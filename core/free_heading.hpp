@@ -51,6 +51,10 @@ struct ConeObstacle {
   double velocity_radius_mps = 0.0;                        // |rad [v_b]| (+ own part)
   double safe_radius_m = 0.0;                              // sup r_safe (Eq. 6)
   double share = 1.0;                                      // responsibility in (0, 1]
+  // The velocity box grows the safe radius for at most this long (s): beyond
+  // it the radius stays R + rho_S + rho_v growth_limit_s (+infinity: over the
+  // whole horizon, an enclosure of every member of the boxes).
+  double growth_limit_s = std::numeric_limits<double>::infinity();
 };
 
 // One candidate: offsets from the preferred direction, in preference order.
@@ -69,7 +73,8 @@ std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config);
 
 // The first time in [0, horizon] at which `candidate_velocity_mps` loses
 // separation with `o` (0 if already inside and not separating); +infinity if
-// it does not within the horizon.
+// it does not within the horizon. The growth over the whole horizon (it
+// ignores growth_limit_s).
 double FirstConflictTime(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                          const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
 // The same with a turn lag (TurnModel::kAccelLimited): the agent keeps
@@ -78,8 +83,9 @@ double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& ow
                                 const Eigen::Vector3d& candidate_velocity_mps, double lag_s, double horizon_s);
 
 // The margin of `candidate_velocity_mps` against `o` (m): the minimum over
-// t in [0, horizon] of |S_mid + (v_b - v_eff) t| - (R + rho_S + rho_v t).
-// Free if > 0. Closed form (the function is convex in t).
+// t in [0, horizon] of |S_mid + (v_b - v_eff) t| - (R + rho_S + rho_v
+// min(t, growth_limit_s)). Free if > 0. Closed form (the function is convex
+// in t on each side of the growth limit).
 double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                       const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
 // The same with the turn lag of FirstConflictTimeWithLag.

@@ -25,16 +25,33 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s) {
     return last_;
   }
   const std::size_t window = static_cast<std::size_t>(config_.window_samples);
-  while (history_.size() > window + 1) history_.pop_front();
+  const std::size_t longest =
+      std::max(window, config_.max_window_samples > 0 ? static_cast<std::size_t>(config_.max_window_samples) : window);
+  while (history_.size() > longest + 1) history_.pop_front();
   if (history_.size() < 2) return std::nullopt;
-  const double span = static_cast<double>(history_.size() - 1);
-  IVec3 mean = (history_.back() - history_.front()) / Interval(span * dt_s_);
-  // Positions advance with a velocity held over each step, so the window
-  // difference is the mean of the m held velocities; the newest one differs
-  // from that mean by at most a dt (m + 1) / 2.
   const double a = config_.rel_accel_bound_mps2;
-  const Interval grow_mean = Interval::Around(0.0, a * dt_s_ * (span + 1.0) * 0.5);
-  IVec3 estimate{mean.x + grow_mean, mean.y + grow_mean, mean.z + grow_mean};
+  // Positions advance with a velocity held over each step, so the difference
+  // over m steps is the mean of the m held velocities; the newest one differs
+  // from that mean by at most a dt (m + 1) / 2.
+  const auto window_box = [&](std::size_t m) {
+    const IVec3& newest = history_.back();
+    const IVec3& oldest = history_[history_.size() - 1 - m];
+    const double span = static_cast<double>(m);
+    const IVec3 mean = (newest - oldest) / Interval(span * dt_s_);
+    const Interval grow_mean = Interval::Around(0.0, a * dt_s_ * (span + 1.0) * 0.5);
+    return IVec3{mean.x + grow_mean, mean.y + grow_mean, mean.z + grow_mean};
+  };
+  IVec3 estimate = window_box(std::min(window, history_.size() - 1));
+  if (longest > window) {
+    // Every window's box holds the newest velocity under the same bound, so
+    // their intersection does too. If it is empty (the bound was broken),
+    // the default window's box is kept alone.
+    IVec3 all = estimate;
+    for (std::size_t m = 1; m < history_.size(); ++m) {
+      if (m != window) all = Intersect(all, window_box(m));
+    }
+    if (!all.IsEmpty()) estimate = all;
+  }
   if (last_) {
     const Interval grow = Interval::Around(0.0, a * dt_s_);
     const IVec3 propagated{last_->x + grow, last_->y + grow, last_->z + grow};

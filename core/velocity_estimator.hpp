@@ -10,7 +10,11 @@
 // a_max per axis), intersected with the previous estimate inflated by
 // a_max dt. If the intersection is empty (the bound was broken),
 // the window estimate is used alone. Until m samples exist it uses the
-// longest window available. Units: m, s, m/s.
+// longest window available. With max_window_samples M > m, the boxes of
+// every window 1..M (each valid under the same bound, with its own noise
+// term 2 rad[S] / (j dt) and acceleration term a_max dt (j + 1) / 2) are
+// intersected first; an empty intersection keeps window m's box alone.
+// Units: m, s, m/s.
 #pragma once
 
 #include <deque>

@@ -40,6 +40,7 @@ const std::vector<Key<core::EstimatorConfig>>& EstimatorKeys() {
       Choice("mode", &S::mode, {M::kPaperDifference, M::kMidpointDifference, M::kSetMembership}),
       Integer("window_samples", &S::window_samples, 1, 100),
       Real("rel_accel_bound_mps2", &S::rel_accel_bound_mps2, Range::kNonNegative),
+      Integer("max_window_samples", &S::max_window_samples, 0, 100),
   };
   return keys;
 }
@@ -80,6 +81,7 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Real("passing_rule_margin_m", &S::passing_rule_margin_m, Range::kNonNegative),
       Choice("blocked_choice", &S::blocked_choice,
              {core::BlockedChoice::kLeastIntrusion, core::BlockedChoice::kMidpointClearance}),
+      Real("cone_growth_limit_s", &S::cone_growth_limit_s, Range::kNonNegative),  // 0 = none
       Real("orca_horizon_s", &S::orca_horizon_s, Range::kPositive),
   };
   return keys;

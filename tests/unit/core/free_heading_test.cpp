@@ -218,6 +218,44 @@ TEST(ConflictMargin, IsTheMinimumOverTheHorizonOfDistanceMinusGrownRadius) {
   }
 }
 
+TEST(ConflictMargin, GrowthLimitStopsTheVelocityBoxGrowthThere) {
+  // AvoidanceConfig::cone_growth_limit_s: the safe radius grows with rho_v
+  // up to the limit L, then stays. Brute force over t, with and without a
+  // turn lag (the agent flies its current velocity for the lag, then the
+  // candidate); a limit at or beyond the horizon gives the unlimited bits,
+  // and a limit only ever raises the margin.
+  const std::vector<ConeObstacle> cases = {Obstacle({100, 7, 0}, {-18, 0, 0}), Obstacle({100, 30, 5}, {-10, -8, 0}),
+                                           Obstacle({40, -20, 3}, {5, 12, -1}), Obstacle({5, 0, 0}, {0, 0, 0}),
+                                           Obstacle({60, 10, 0}, {-18, 0, 0})};
+  const Eigen::Vector3d candidate = 18.0 * FlightDirection(0.1, 0.4);
+  for (ConeObstacle o : cases) {
+    o.position_radius_m = 1.2;
+    o.velocity_radius_mps = 7.5;
+    const ConeObstacle unlimited = o;
+    for (double limit : {0.0, 0.8, 2.5, 6.0, 10.0, 25.0}) {
+      o.growth_limit_s = limit;
+      for (double lag : {0.0, 1.3}) {
+        const double m = ConflictMarginWithLag(o, kEast, candidate, lag, 10.0);
+        double brute = kInf;
+        for (int k = 0; k <= 100000; ++k) {
+          const double t = 10.0 * k / 100000.0;
+          const Eigen::Vector3d q = o.position_m + (o.velocity_mps - kEast) * std::min(t, lag) +
+                                    (o.velocity_mps - candidate) * std::max(0.0, t - lag);
+          brute = std::min(brute, q.norm() - (o.safe_radius_m + 1.2 + 7.5 * std::min(t, limit)));
+        }
+        EXPECT_LE(m, brute + 1e-9) << "limit " << limit << " lag " << lag;
+        EXPECT_NEAR(m, brute, 1e-3) << "limit " << limit << " lag " << lag;
+        const double m_unlimited = ConflictMarginWithLag(unlimited, kEast, candidate, lag, 10.0);
+        if (limit >= 10.0) {
+          EXPECT_EQ(m, m_unlimited);
+        } else {
+          EXPECT_GE(m, m_unlimited);
+        }
+      }
+    }
+  }
+}
+
 TEST(ConflictMargin, VerticalChangeIsSharedOnlyAwayFromTheObstacle) {
   // A co-altitude head-on pair with the obstacle 1 m above: a descent (away
   // from it) counts twice under a 0.5 share, a climb (toward it) once, so
@@ -521,6 +559,8 @@ TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
       if (trial % 11 < 4) c.passing_rule_margin_m = 2.0 * (trial % 11);
       if (trial % 6 < 3) c.blocked_choice = BlockedChoice::kMidpointClearance;
     }
+    // From trial 450 on, some with a limit on the velocity box's growth.
+    const double growth_limit = trial >= 450 && trial % 3 != 0 ? 0.5 * (trial % 13) : kInf;
     const auto g = MakeCandidateGrid(c);
     const int n = 1 + trial % 40;
     const double spread = trial % 2 ? 60.0 : 200.0;
@@ -530,6 +570,7 @@ TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
                                 18.0 * FlightDirection(uniform(-0.3, 0.3), uniform(-kPi, kPi)));
       o.position_radius_m = uniform(0.5, 2.5);
       o.velocity_radius_mps = uniform(0.0, 8.0);
+      o.growth_limit_s = growth_limit;
       if (c.responsibility == Responsibility::kReciprocal) o.share = uniform(0.3, 0.7);
       obs.push_back(o);
     }

@@ -61,6 +61,47 @@ TEST(VelocityEstimator, BothModesEncloseTheTruthAndSetMembershipIsNarrower) {
   }
 }
 
+TEST(VelocityEstimator, IntersectedWindowsStayAnEnclosureAndOnlyNarrow) {
+  // EstimatorConfig::max_window_samples: the boxes of windows 1..M
+  // intersected. A manoeuvring obstacle (relative acceleration within the
+  // bound per axis) measured in boxes of +-1.5 m: the estimate holds the
+  // true velocity held over the last step, lies inside the single window's
+  // estimate at every step, and is narrower on average.
+  EstimatorConfig single;
+  EstimatorConfig multi;
+  multi.max_window_samples = 10;
+  const double dt = 0.25, a = single.rel_accel_bound_mps2;
+  for (std::uint64_t seed : {3u, 17u, 29u}) {
+    VelocityEstimator e1(single, dt), e2(multi, dt);
+    Rng rng(seed);
+    Eigen::Vector3d p(150, -40, 10), v(-20, 6, 1);
+    double w1 = 0, w2 = 0;
+    int n = 0;
+    for (int k = 0; k < 120; ++k) {
+      Eigen::Vector3d meas = p;
+      for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
+      const IVec3 box = IVec3::Around(meas, 1.5);
+      const auto b1 = e1.Update(box), b2 = e2.Update(box);
+      ASSERT_EQ(b1.has_value(), b2.has_value());
+      if (b2) {
+        EXPECT_TRUE(b2->Contains(v)) << "seed " << seed << " step " << k;
+        EXPECT_TRUE(b1->x.Contains(b2->x) && b1->y.Contains(b2->y) && b1->z.Contains(b2->z))
+            << "seed " << seed << " step " << k;
+        if (k >= 12) {
+          w1 += b1->x.Width() + b1->y.Width() + b1->z.Width();
+          w2 += b2->x.Width() + b2->y.Width() + b2->z.Width();
+          ++n;
+        }
+      }
+      // The velocity held over the next step: changed by at most a dt per axis.
+      const Eigen::Vector3d accel(a * std::sin(0.3 * k), a * std::cos(0.17 * k + seed), 0.5 * a * std::sin(0.05 * k));
+      v += accel * dt;
+      p += v * dt;
+    }
+    EXPECT_LT(w2, 0.97 * w1) << "seed " << seed;
+  }
+}
+
 TEST(VelocityEstimator, RecoversWhenTheAccelerationBoundIsBroken) {
   EstimatorConfig c;
   c.rel_accel_bound_mps2 = 0.1;

@@ -53,8 +53,8 @@ constexpr std::size_t MemberCount() {
 // ExpectScenarioEq) and count it here; its reading and writing is one line
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
-static_assert(MemberCount<core::EstimatorConfig>() == 3, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 26, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::EstimatorConfig>() == 4, "compare the new EstimatorConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 27, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 static_assert(MemberCount<core::ProcessNoiseConfig>() == 2, "compare the new ProcessNoiseConfig member below");
@@ -69,6 +69,7 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.estimator.mode, b.estimator.mode);
   EXPECT_EQ(a.estimator.window_samples, b.estimator.window_samples);
   EXPECT_EQ(a.estimator.rel_accel_bound_mps2, b.estimator.rel_accel_bound_mps2);
+  EXPECT_EQ(a.estimator.max_window_samples, b.estimator.max_window_samples);
   EXPECT_EQ(a.avoidance.mode, b.avoidance.mode);
   EXPECT_EQ(a.avoidance.trigger, b.avoidance.trigger);
   EXPECT_EQ(a.avoidance.safety_factor, b.avoidance.safety_factor);
@@ -96,6 +97,7 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.passing_rule_angle_rad, b.avoidance.passing_rule_angle_rad);
   EXPECT_EQ(a.avoidance.passing_rule_margin_m, b.avoidance.passing_rule_margin_m);
   EXPECT_EQ(a.avoidance.blocked_choice, b.avoidance.blocked_choice);
+  EXPECT_EQ(a.avoidance.cone_growth_limit_s, b.avoidance.cone_growth_limit_s);
   EXPECT_EQ(a.avoidance.orca_horizon_s, b.avoidance.orca_horizon_s);
   EXPECT_EQ(a.control.kp, b.control.kp);
   EXPECT_EQ(a.control.kd, b.control.kd);
@@ -221,6 +223,7 @@ Scenario Awkward() {
   a.estimator.mode = core::VelocityEstimatorMode::kPaperDifference;
   a.estimator.window_samples = 100;
   a.estimator.rel_accel_bound_mps2 = 1.0 / 7.0;
+  a.estimator.max_window_samples = 13;
   a.avoidance.mode = core::AvoidanceMode::kPoint;
   a.avoidance.trigger = core::ThreatTrigger::kInf;
   a.avoidance.safety_factor = 1.2;
@@ -229,6 +232,7 @@ Scenario Awkward() {
   a.avoidance.correction = core::CorrectionForm::kLiteral;
   a.avoidance.head_on_fraction = 0.0;
   a.avoidance.tau_horizon_s = 1e-3;
+  a.avoidance.cone_growth_limit_s = 2.5;
   a.avoidance.miss_form = core::MissForm::kCrossProduct;
   a.avoidance.negative_tau = core::NegativeTau::kClip;
   a.avoidance.unusable_set = core::UnusableSet::kDiscard;
@@ -339,6 +343,8 @@ TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
                           "confidence_k:",
                           "window_samples:",
                           "rel_accel_bound_mps2:",
+                          "max_window_samples:",
+                          "cone_growth_limit_s:",
                           "trigger:",
                           "safety_factor:",
                           "intersection_space:",
