@@ -106,7 +106,7 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     const ObstacleMeasurement m = MeasureObstacle(own, body_to_enu, o->state, o->radius_m, sensor, rng_);
     auto it = tracks_.find(o->state.id);
     if (it == tracks_.end()) it = tracks_.emplace(o->state.id, VelocityEstimator(algorithm_.estimator, dt_s_)).first;
-    const std::optional<IVec3> c = it->second.Update(m.relative_position_m);
+    const std::optional<IVec3> c = it->second.Update(m.relative_position_m, own_travel_m_, va_flight);
 
     ObstacleDecision d;
     d.obstacle_id = o->state.id;
@@ -154,6 +154,9 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     }
     out.decision.obstacles.push_back(d);
   }
+  // The agent's travel over this step (forward Euler on the state's
+  // velocity: constant speed along the attitude), for EstimatorFrame::kOwnMotionRemoved.
+  own_travel_m_ += va_flight * dt_s_;
   // An obstacle out of sight loses its track; it is re-acquired from scratch.
   // Both are in ascending id order: one merge pass.
   std::size_t next_seen = 0;

@@ -84,6 +84,7 @@ class AgentController {
   Rng process_rng_;
   std::vector<CandidateOffset> grid_;  // free-heading candidates, built once
   std::map<std::uint32_t, VelocityEstimator> tracks_;
+  Eigen::Vector3d own_travel_m_ = Eigen::Vector3d::Zero();  // sum of own velocity x dt (EstimatorFrame)
   // Scratch lists of Step, kept so that their storage is reused (no state
   // carries over: Step clears each before use).
   std::vector<const Observed*> order_;

@@ -99,6 +99,7 @@ const char* ToString(MultiObstacleResolution r) {
 const char* ToString(Responsibility r) { return r == Responsibility::kFull ? "full" : "reciprocal"; }
 const char* ToString(TurnModel t) { return t == TurnModel::kInstant ? "instant" : "accel-limited"; }
 const char* ToString(PassingRule p) { return p == PassingRule::kNone ? "none" : "counter-clockwise"; }
+const char* ToString(EstimatorFrame f) { return f == EstimatorFrame::kRelative ? "relative" : "own-motion-removed"; }
 const char* ToString(BlockedChoice b) {
   return b == BlockedChoice::kLeastIntrusion ? "least-intrusion" : "midpoint-clearance";
 }

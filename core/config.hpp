@@ -29,6 +29,13 @@ enum class VelocityEstimatorMode {
                         // intersected with the propagated previous estimate
 };
 
+// What the set-membership estimator's acceleration bound bounds.
+enum class EstimatorFrame {
+  kRelative,          // the relative acceleration of the pair (both agents' turns)
+  kOwnMotionRemoved,  // the obstacle's own: the agent's displacement, known from
+                      // its attitude and constant speed, is added back to [S]
+                      // and its current velocity taken off the obstacle's box
+};
 // The window and the bound of the default (issue 12): with m = 8 and 1 m/s^2
 // the box missed the true relative velocity in 42 % of the close-range
 // (< 40 m) steps of a ring_16 run, whose agents turn at up to ~5 m/s^2
@@ -41,6 +48,7 @@ struct EstimatorConfig {
   // > window_samples: intersect the boxes of every window 1..max_window_samples
   // (each an enclosure under the same bound); 0 = window_samples alone.
   int max_window_samples = 0;
+  EstimatorFrame frame = EstimatorFrame::kRelative;
 };
 
 enum class AvoidanceMode {
@@ -235,5 +243,6 @@ const char* ToString(WaypointCapture w);
 const char* ToString(TurnModel t);
 const char* ToString(PassingRule p);
 const char* ToString(BlockedChoice b);
+const char* ToString(EstimatorFrame f);
 
 }  // namespace uavsim::core

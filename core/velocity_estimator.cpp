@@ -11,7 +11,14 @@ VelocityEstimator::VelocityEstimator(const EstimatorConfig& config, double dt_s)
 }
 
 std::optional<IVec3> VelocityEstimator::Update(const IVec3& s) {
-  history_.push_back(s);
+  return Update(s, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+}
+
+std::optional<IVec3> VelocityEstimator::Update(const IVec3& s, const Eigen::Vector3d& own_travel_m,
+                                               const Eigen::Vector3d& own_velocity_mps) {
+  const bool ground =
+      config_.mode == VelocityEstimatorMode::kSetMembership && config_.frame == EstimatorFrame::kOwnMotionRemoved;
+  history_.push_back(ground ? s + IVec3(own_travel_m) : s);
   if (config_.mode == VelocityEstimatorMode::kPaperDifference) {
     while (history_.size() > 2) history_.pop_front();
     if (history_.size() < 2) return std::nullopt;
@@ -59,6 +66,7 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s) {
     if (!both.IsEmpty()) estimate = both;
   }
   last_ = estimate;
+  if (ground) return *last_ - IVec3(own_velocity_mps);  // last_ is the obstacle's own velocity
   return last_;
 }
 

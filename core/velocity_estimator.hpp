@@ -14,6 +14,13 @@
 // every window 1..M (each valid under the same bound, with its own noise
 // term 2 rad[S] / (j dt) and acceleration term a_max dt (j + 1) / 2) are
 // intersected first; an empty intersection keeps window m's box alone.
+// With EstimatorFrame::kOwnMotionRemoved the set-membership windows run on
+// [S_k] + D_k, D_k the agent's own travel (the positions of the obstacle in
+// a frame fixed to the ground), so the bound a_max is on the obstacle's
+// acceleration alone; the result is the obstacle's velocity box minus the
+// agent's current velocity. An enclosure while the agent's travel and
+// velocity are what it gives (exact in this simulator without process
+// noise: constant speed along the known attitude).
 // Units: m, s, m/s.
 #pragma once
 
@@ -32,6 +39,10 @@ class VelocityEstimator {
   // Adds the position box of this step and returns the velocity box, or
   // nullopt if there is none yet (first sight).
   std::optional<IVec3> Update(const IVec3& relative_position_m);
+  // The same with the agent's travel since any fixed instant (own_travel_m)
+  // and its velocity now, used by EstimatorFrame::kOwnMotionRemoved only.
+  std::optional<IVec3> Update(const IVec3& relative_position_m, const Eigen::Vector3d& own_travel_m,
+                              const Eigen::Vector3d& own_velocity_mps);
 
  private:
   EstimatorConfig config_;

@@ -41,6 +41,7 @@ const std::vector<Key<core::EstimatorConfig>>& EstimatorKeys() {
       Integer("window_samples", &S::window_samples, 1, 100),
       Real("rel_accel_bound_mps2", &S::rel_accel_bound_mps2, Range::kNonNegative),
       Integer("max_window_samples", &S::max_window_samples, 0, 100),
+      Choice("frame", &S::frame, {core::EstimatorFrame::kRelative, core::EstimatorFrame::kOwnMotionRemoved}),
   };
   return keys;
 }

@@ -102,6 +102,43 @@ TEST(VelocityEstimator, IntersectedWindowsStayAnEnclosureAndOnlyNarrow) {
   }
 }
 
+TEST(VelocityEstimator, OwnMotionRemovedBoundsTheObstaclesAccelerationAlone) {
+  // The agent turns hard (12 m/s^2 per axis, beyond the 4 m/s^2 bound) while
+  // the obstacle flies straight: in the relative frame the bound is broken
+  // and the box loses the truth; with the agent's travel added back (and its
+  // velocity taken off) the bound holds and so does the enclosure.
+  EstimatorConfig relative;
+  EstimatorConfig ground;
+  ground.frame = EstimatorFrame::kOwnMotionRemoved;
+  const double dt = 0.25;
+  VelocityEstimator er(relative, dt), eg(ground, dt);
+  Rng rng(5);
+  Eigen::Vector3d pa(0, 0, 0), va(18, 0, 0), pb(200, 30, 0);
+  const Eigen::Vector3d vb(-18, 0, 0);
+  Eigen::Vector3d travel = Eigen::Vector3d::Zero();
+  Eigen::Vector3d va_prev = va;
+  int missed_relative = 0;
+  for (int k = 0; k < 60; ++k) {
+    Eigen::Vector3d meas = pb - pa;
+    for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
+    const IVec3 box = IVec3::Around(meas, 1.5);
+    const auto br = er.Update(box);
+    const auto bg = eg.Update(box, travel, va);
+    if (bg) {
+      // The relative velocity the agent flies into next (its velocity now).
+      EXPECT_TRUE(bg->Contains(vb - va)) << "step " << k;
+      if (!br->Contains(vb - va_prev)) ++missed_relative;
+    }
+    // The agent's velocity held over the step, then a hard turn.
+    pa += va * dt;
+    travel += va * dt;
+    va_prev = va;
+    va += Eigen::Vector3d(12.0 * (k % 16 < 8 ? 1 : -1), 12.0 * (k % 12 < 6 ? 1 : -1), 0) * dt;
+    pb += vb * dt;
+  }
+  EXPECT_GT(missed_relative, 0);  // the relative frame's bound was broken: the test is not vacuous
+}
+
 TEST(VelocityEstimator, RecoversWhenTheAccelerationBoundIsBroken) {
   EstimatorConfig c;
   c.rel_accel_bound_mps2 = 0.1;

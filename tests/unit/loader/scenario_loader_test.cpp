@@ -53,7 +53,7 @@ constexpr std::size_t MemberCount() {
 // ExpectScenarioEq) and count it here; its reading and writing is one line
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
-static_assert(MemberCount<core::EstimatorConfig>() == 4, "compare the new EstimatorConfig member below");
+static_assert(MemberCount<core::EstimatorConfig>() == 5, "compare the new EstimatorConfig member below");
 static_assert(MemberCount<core::AvoidanceConfig>() == 27, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
@@ -70,6 +70,7 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.estimator.window_samples, b.estimator.window_samples);
   EXPECT_EQ(a.estimator.rel_accel_bound_mps2, b.estimator.rel_accel_bound_mps2);
   EXPECT_EQ(a.estimator.max_window_samples, b.estimator.max_window_samples);
+  EXPECT_EQ(a.estimator.frame, b.estimator.frame);
   EXPECT_EQ(a.avoidance.mode, b.avoidance.mode);
   EXPECT_EQ(a.avoidance.trigger, b.avoidance.trigger);
   EXPECT_EQ(a.avoidance.safety_factor, b.avoidance.safety_factor);
@@ -224,6 +225,7 @@ Scenario Awkward() {
   a.estimator.window_samples = 100;
   a.estimator.rel_accel_bound_mps2 = 1.0 / 7.0;
   a.estimator.max_window_samples = 13;
+  a.estimator.frame = core::EstimatorFrame::kOwnMotionRemoved;
   a.avoidance.mode = core::AvoidanceMode::kPoint;
   a.avoidance.trigger = core::ThreatTrigger::kInf;
   a.avoidance.safety_factor = 1.2;
@@ -344,6 +346,7 @@ TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
                           "window_samples:",
                           "rel_accel_bound_mps2:",
                           "max_window_samples:",
+                          "frame:",
                           "cone_growth_limit_s:",
                           "trigger:",
                           "safety_factor:",
