@@ -47,6 +47,8 @@ struct EstimatorConfig {
   double rel_accel_bound_mps2 = 4.0;  // bound on the relative acceleration, per axis
   // > window_samples: intersect the boxes of every window 1..max_window_samples
   // (each an enclosure under the same bound); 0 = window_samples alone.
+  // Off in every preset, as is the frame below: neither collided less than
+  // the default over issue 12's evaluation set (docs/RESULTS.md, fourth round).
   int max_window_samples = 0;
   EstimatorFrame frame = EstimatorFrame::kRelative;
 };
@@ -171,6 +173,8 @@ struct AvoidanceConfig {
   // The free-heading cones' safe radius grows with the velocity box's radius
   // for at most this long (s), then stays: 0 = over the whole cone horizon
   // (every member of the boxes covered). Not an enclosure beyond the limit.
+  // Off in every preset: 2.5 s and 5 s let ring_32 collide in 9-11 runs of
+  // 100 (docs/RESULTS.md, fourth round).
   double cone_growth_limit_s = 0.0;
   // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
   double orca_horizon_s = 10.0;

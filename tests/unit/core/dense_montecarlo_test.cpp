@@ -12,7 +12,9 @@
 // against regressions. The passing convention and the blocked choice of
 // core/free_heading.hpp (options, off) met the target on these seeds in five
 // settings (0-1/100), by chance: each collided more often than the default
-// on seeds 1..300 (5-8/300 against 3/300; docs/RESULTS.md).
+// on seeds 1..300 (5-8/300 against 3/300; docs/RESULTS.md). Nor did the
+// estimator's intersected windows, its own-motion-removed frame or the cones'
+// growth limit (options, off) collide less over issue 12's evaluation set.
 #include <atomic>
 #include <string>
 #include <thread>
