@@ -26,6 +26,17 @@ TEST(Presets, IntervalIsTheDefaults) {
   EXPECT_EQ(p.avoidance.correction, CorrectionForm::kConservative);
 }
 
+TEST(Presets, FourthRoundOptionsAreOffInEveryPreset) {
+  // Issue 12's intersected windows, own-motion-removed frame and cone growth
+  // limit collided no less than the default (docs/RESULTS.md): off everywhere.
+  for (const std::string& n : PresetNames()) {
+    const AlgorithmConfig p = *PresetConfig(n);
+    EXPECT_EQ(p.estimator.max_window_samples, 0) << n;
+    EXPECT_EQ(p.estimator.frame, EstimatorFrame::kRelative) << n;
+    EXPECT_EQ(p.avoidance.cone_growth_limit_s, 0.0) << n;
+  }
+}
+
 TEST(Presets, OffAndPointChangeOnlyTheMode) {
   const AlgorithmConfig d;
   for (const auto& [name, mode] : {std::pair<std::string, AvoidanceMode>{"off", AvoidanceMode::kOff},
@@ -73,6 +84,8 @@ TEST(OptionNames, AsWrittenInScenarioFiles) {
   EXPECT_STREQ(ToString(EmptyIntersectionPolicy::kSkip), "skip");
   EXPECT_STREQ(ToString(CorrectionForm::kLiteral), "literal");
   EXPECT_STREQ(ToString(CorrectionForm::kConservative), "conservative");
+  EXPECT_STREQ(ToString(EstimatorFrame::kRelative), "relative");
+  EXPECT_STREQ(ToString(EstimatorFrame::kOwnMotionRemoved), "own-motion-removed");
 }
 
 }  // namespace
