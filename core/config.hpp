@@ -29,6 +29,13 @@ enum class VelocityEstimatorMode {
                         // intersected with the propagated previous estimate
 };
 
+// What the set-membership estimator's acceleration bound bounds.
+enum class EstimatorFrame {
+  kRelative,          // the relative acceleration of the pair (both agents' turns)
+  kOwnMotionRemoved,  // the obstacle's own: the agent's displacement, known from
+                      // its attitude and constant speed, is added back to [S]
+                      // and its current velocity taken off the obstacle's box
+};
 // The window and the bound of the default (issue 12): with m = 8 and 1 m/s^2
 // the box missed the true relative velocity in 42 % of the close-range
 // (< 40 m) steps of a ring_16 run, whose agents turn at up to ~5 m/s^2
@@ -38,6 +45,12 @@ struct EstimatorConfig {
   VelocityEstimatorMode mode = VelocityEstimatorMode::kSetMembership;
   int window_samples = 4;             // m: difference over m steps (set-membership)
   double rel_accel_bound_mps2 = 4.0;  // bound on the relative acceleration, per axis
+  // > window_samples: intersect the boxes of every window 1..max_window_samples
+  // (each an enclosure under the same bound); 0 = window_samples alone.
+  // Off in every preset, as is the frame below: neither collided less than
+  // the default over issue 12's evaluation set (docs/RESULTS.md, fourth round).
+  int max_window_samples = 0;
+  EstimatorFrame frame = EstimatorFrame::kRelative;
 };
 
 enum class AvoidanceMode {
@@ -157,6 +170,12 @@ struct AvoidanceConfig {
   double passing_rule_angle_rad = 0.0;
   double passing_rule_margin_m = 1e6;
   BlockedChoice blocked_choice = BlockedChoice::kLeastIntrusion;
+  // The free-heading cones' safe radius grows with the velocity box's radius
+  // for at most this long (s), then stays: 0 = over the whole cone horizon
+  // (every member of the boxes covered). Not an enclosure beyond the limit.
+  // Off in every preset: 2.5 s and 5 s let ring_32 collide in 9-11 runs of
+  // 100 (docs/RESULTS.md, fourth round).
+  double cone_growth_limit_s = 0.0;
   // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
   double orca_horizon_s = 10.0;
 };
@@ -228,5 +247,6 @@ const char* ToString(WaypointCapture w);
 const char* ToString(TurnModel t);
 const char* ToString(PassingRule p);
 const char* ToString(BlockedChoice b);
+const char* ToString(EstimatorFrame f);
 
 }  // namespace uavsim::core

@@ -61,6 +61,84 @@ TEST(VelocityEstimator, BothModesEncloseTheTruthAndSetMembershipIsNarrower) {
   }
 }
 
+TEST(VelocityEstimator, IntersectedWindowsStayAnEnclosureAndOnlyNarrow) {
+  // EstimatorConfig::max_window_samples: the boxes of windows 1..M
+  // intersected. A manoeuvring obstacle (relative acceleration within the
+  // bound per axis) measured in boxes of +-1.5 m: the estimate holds the
+  // true velocity held over the last step, lies inside the single window's
+  // estimate at every step, and is narrower on average.
+  EstimatorConfig single;
+  EstimatorConfig multi;
+  multi.max_window_samples = 10;
+  const double dt = 0.25, a = single.rel_accel_bound_mps2;
+  for (std::uint64_t seed : {3u, 17u, 29u}) {
+    VelocityEstimator e1(single, dt), e2(multi, dt);
+    Rng rng(seed);
+    Eigen::Vector3d p(150, -40, 10), v(-20, 6, 1);
+    double w1 = 0, w2 = 0;
+    int n = 0;
+    for (int k = 0; k < 120; ++k) {
+      Eigen::Vector3d meas = p;
+      for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
+      const IVec3 box = IVec3::Around(meas, 1.5);
+      const auto b1 = e1.Update(box), b2 = e2.Update(box);
+      ASSERT_EQ(b1.has_value(), b2.has_value());
+      if (b2) {
+        EXPECT_TRUE(b2->Contains(v)) << "seed " << seed << " step " << k;
+        EXPECT_TRUE(b1->x.Contains(b2->x) && b1->y.Contains(b2->y) && b1->z.Contains(b2->z))
+            << "seed " << seed << " step " << k;
+        if (k >= 12) {
+          w1 += b1->x.Width() + b1->y.Width() + b1->z.Width();
+          w2 += b2->x.Width() + b2->y.Width() + b2->z.Width();
+          ++n;
+        }
+      }
+      // The velocity held over the next step: changed by at most a dt per axis.
+      const Eigen::Vector3d accel(a * std::sin(0.3 * k), a * std::cos(0.17 * k + seed), 0.5 * a * std::sin(0.05 * k));
+      v += accel * dt;
+      p += v * dt;
+    }
+    EXPECT_LT(w2, 0.97 * w1) << "seed " << seed;
+  }
+}
+
+TEST(VelocityEstimator, OwnMotionRemovedBoundsTheObstaclesAccelerationAlone) {
+  // The agent turns hard (12 m/s^2 per axis, beyond the 4 m/s^2 bound) while
+  // the obstacle flies straight: in the relative frame the bound is broken
+  // and the box loses the truth; with the agent's travel added back (and its
+  // velocity taken off) the bound holds and so does the enclosure.
+  EstimatorConfig relative;
+  EstimatorConfig ground;
+  ground.frame = EstimatorFrame::kOwnMotionRemoved;
+  const double dt = 0.25;
+  VelocityEstimator er(relative, dt), eg(ground, dt);
+  Rng rng(5);
+  Eigen::Vector3d pa(0, 0, 0), va(18, 0, 0), pb(200, 30, 0);
+  const Eigen::Vector3d vb(-18, 0, 0);
+  Eigen::Vector3d travel = Eigen::Vector3d::Zero();
+  Eigen::Vector3d va_prev = va;
+  int missed_relative = 0;
+  for (int k = 0; k < 60; ++k) {
+    Eigen::Vector3d meas = pb - pa;
+    for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
+    const IVec3 box = IVec3::Around(meas, 1.5);
+    const auto br = er.Update(box);
+    const auto bg = eg.Update(box, travel, va);
+    if (bg) {
+      // The relative velocity the agent flies into next (its velocity now).
+      EXPECT_TRUE(bg->Contains(vb - va)) << "step " << k;
+      if (!br->Contains(vb - va_prev)) ++missed_relative;
+    }
+    // The agent's velocity held over the step, then a hard turn.
+    pa += va * dt;
+    travel += va * dt;
+    va_prev = va;
+    va += Eigen::Vector3d(12.0 * (k % 16 < 8 ? 1 : -1), 12.0 * (k % 12 < 6 ? 1 : -1), 0) * dt;
+    pb += vb * dt;
+  }
+  EXPECT_GT(missed_relative, 0);  // the relative frame's bound was broken: the test is not vacuous
+}
+
 TEST(VelocityEstimator, RecoversWhenTheAccelerationBoundIsBroken) {
   EstimatorConfig c;
   c.rel_accel_bound_mps2 = 0.1;
