@@ -1,5 +1,7 @@
 #include "agent/agent_node.hpp"
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
@@ -30,6 +32,7 @@ AgentOptions Scaled(AgentOptions o) {
     o.world_timeout_s *= f;
     o.start_timeout_s *= f;
     o.ready_timeout_s *= f;
+    o.repair_wait_s *= f;
   }
   return o;
 }
@@ -85,8 +88,12 @@ int AgentNode::Run() {
     }
     node_.wakeup().WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
   }
-  // Let every reader (a monitor behind, repairing a loss) get our last states.
-  const bool acked = state_writer_->WaitForAcknowledgments(options_.world_timeout_s);
+  // Let every reader (a monitor behind, repairing a loss) get our last states;
+  // a signal (the launcher stopping us) ends the wait.
+  const auto until = Clock::now() + Seconds(std::max(options_.repair_wait_s, options_.world_timeout_s));
+  bool acked = state_writer_->WaitForAcknowledgments(0.1);
+  while (!acked && Clock::now() < until && !node_.stop().requested())
+    acked = state_writer_->WaitForAcknowledgments(0.1);
   log().info("shutdown command: exiting{}", acked ? "" : " (states not acknowledged by every reader)");
   return dds::kExitOk;
 }

@@ -35,6 +35,11 @@ struct AgentOptions {
   dds::NodeOptions node;
   int requested_slot = -1;       // --slot, -1 = any
   double world_timeout_s = 3.0;  // no tick for this long in a run: world lost
+  // On the world's shutdown command, how long at most to stay up until every
+  // reader (a monitor still repairing a loss) acknowledged our states; the
+  // wait ends as soon as they have. Under 5 % loss a monitor's reader could
+  // need longer than the 3 s world timeout (docs/PERFORMANCE.md section 9).
+  double repair_wait_s = 10.0;
   // Before a run's first tick the world collects every agent's state 0 (it
   // gives up on the missing ones when none came for its --start-timeout-s,
   // 10 s): no tick for this long then is a lost world. 30 s: the start of a

@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--world-timeout-s", options.world_timeout_s, "in a run, exit when no tick came for this long")
       ->check(CLI::PositiveNumber);
+  app.add_option("--repair-wait-s", options.repair_wait_s,
+                 "on the shutdown command, stay up at most this long until every reader acknowledged our states")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--ready-timeout-s", options.ready_timeout_s,
                  "how long to wait for the other state readers to match before state 0")
       ->check(CLI::NonNegativeNumber);

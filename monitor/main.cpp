@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
   app.add_option("--record", options.record_path, "the SQLite run record to write (created or appended to)");
   app.add_option("--world-timeout-s", options.world_timeout_s, "in a run, exit when no tick came for this long")
       ->check(CLI::PositiveNumber);
+  app.add_option("--repair-wait-s", options.repair_wait_s,
+                 "after a run's outcome, wait at most this long for its missing states before recording a gap")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   std::optional<std::uint16_t> live_port;
   uavsim::monitor::LiveServerOptions live;
   app.add_option("--live", live_port, "serve the live view on this TCP port: a 3-D web page and foxglove.websocket.v1");

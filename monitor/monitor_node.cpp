@@ -23,6 +23,7 @@ MonitorOptions Scaled(MonitorOptions o) {
   if (const double f = dds::LossTimeoutScale(o.node.loss_percent); f > 1.0) {
     o.world_timeout_s *= f;
     o.start_timeout_s *= f;
+    o.repair_wait_s *= f;
   }
   return o;
 }
@@ -98,8 +99,8 @@ int MonitorNode::Run() {
   const auto pending = [&] {
     return std::any_of(runs_.begin(), runs_.end(), [](const auto& kv) { return kv.second.summary.has_value(); });
   };
-  const auto drain_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(std::max(2.0, options_.world_timeout_s)));
+  const auto drain_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                              std::max({2.0, options_.world_timeout_s, options_.repair_wait_s})));
   while (pending() && Clock::now() < drain_until && !node_.stop().requested()) {
     HandleAssigns();
     HandleTicks();
@@ -247,8 +248,9 @@ void MonitorNode::Reject(RunData& r, dds::Reject why, const std::string& source,
 
 bool MonitorNode::FinishRun(RunData& r, bool give_up) {
   // Lost samples are repaired within a few heartbeats (more under loss):
-  // the record waits up to the world timeout for the last steps.
-  const bool overdue = give_up || Clock::now() - r.summary_at > dds::Seconds(options_.world_timeout_s);
+  // the record waits up to the repair wait for the last steps.
+  const bool overdue =
+      give_up || Clock::now() - r.summary_at > dds::Seconds(std::max(options_.repair_wait_s, options_.world_timeout_s));
   recorder_->SetRejected(r.info.run_id, r.rejects.Summary());
   return recorder_->Service(r.info.run_id, overdue);
 }

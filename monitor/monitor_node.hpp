@@ -31,8 +31,12 @@ namespace uavsim::monitor {
 
 struct MonitorOptions {
   dds::NodeOptions node;
-  std::string record_path;        // the SQLite run record (created or appended to)
-  double world_timeout_s = 3.0;   // in a run, no tick for this long: world lost
+  std::string record_path;       // the SQLite run record (created or appended to)
+  double world_timeout_s = 3.0;  // in a run, no tick for this long: world lost
+  // After a run's outcome, how long at most to wait for its missing states
+  // (repairs of lost deliveries) before recording them as a gap; a complete
+  // run is recorded at once. The agents stay up as long (--repair-wait-s).
+  double repair_wait_s = 10.0;
   double start_timeout_s = 30.0;  // the same before the run's first tick (the world's start phase)
   LiveFeed* live = nullptr;       // the live view (--live PORT), if any: fed every sample, event and complete step
 };

@@ -211,7 +211,8 @@
         <!-- Tracked on purpose, although it costs an event-thread wake-up per
              tick: without it the lockstep ran 14-36 % faster, but under 5 %
              loss and heavy load a monitor's record then lost an agent's
-             states in 5 of 77 stress rounds (0 of 20 with it); see
+             states in 5 of 77 stress rounds (0 of 20 with it, but main's
+             CI then failed once the same way with it); see
              docs/PERFORMANCE.md section 9. -->
         <liveliness>
           <kind>AUTOMATIC</kind>
