@@ -54,8 +54,8 @@ void AddSharedNodeOptions(CLI::App& app, NodeOptions& options) {
                  "one sub-directory per identity)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--loss-percent", options.loss_percent,
-                 "test: drop this percentage of sent RTPS messages (data, heartbeat, ack/nack, gap) over "
-                 "Fast DDS's lossy UDP test transport, shared memory and data-sharing off")
+                 "test: drop this percentage of the sent datagrams, each at random (discovery included), over "
+                 "Fast DDS's UDP test transport, shared memory and data-sharing off")
       ->check(CLI::Range(0, 100));
 }
 

@@ -1,5 +1,8 @@
 #include "dds/participant.hpp"
 
+#include <cstdint>
+#include <random>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
@@ -53,11 +56,17 @@ Participant::Participant(const NodeOptions& options, const std::string& name, sp
   if (!discovery.empty()) log_.info("discovery: {}", discovery);
   qos.name(name);
   if (options.loss_percent > 0) {
-    UseLossyTransport(qos, options.loss_percent);
+    // Each participant draws its own loss pattern: only timing depends on
+    // it, never a run's result.
+    std::random_device entropy;
+    const std::uint64_t seed = (static_cast<std::uint64_t>(entropy()) << 32) ^ entropy();
+    UseLossyTransport(qos, options.loss_percent, seed);
     lossy_ = true;
     loss_scale_ = LossTimeoutScale(options.loss_percent);
-    log_.info("lossy test transport: {} % of sent messages dropped, shared memory and data-sharing off",
-              options.loss_percent);
+    log_.info(
+        "lossy test transport: {} % of sent datagrams dropped at random (seed {:#x}), shared memory and "
+        "data-sharing off",
+        options.loss_percent, seed);
   }
   const SecurityFiles security = ApplySecurity(options, name, qos);
   discovery_log_ = std::make_unique<DiscoveryLog>(log_);

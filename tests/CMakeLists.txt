@@ -83,6 +83,7 @@ if(UAVSIM_BUILD_DDS)
     unit/dds/guid_test.cpp
     unit/dds/world_watchdog_test.cpp
     unit/dds/instance_filter_test.cpp
+    unit/dds/lossy_transport_test.cpp
     unit/dds/node_test.cpp)
   target_link_libraries(dds_unit_test PRIVATE uavsim_dds)
   target_compile_definitions(dds_unit_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -19,6 +19,14 @@ uavsim_domain_definitions(integration_tests DETERMINISM_S1 DETERMINISM_S2 DETERM
   FAULT_AGENT_KILLED FAULT_AGENT_LEFT FAULT_WORLD_KILLED FAULT_BAD_SCENARIO FAULT_JOIN_TIMEOUT ROGUE_S2 ROGUE_S2_P2P ROGUE_S3
   LOSS_S1_1 LOSS_S1_5 LOSS_S2_1 LOSS_S2_5 LOSS_S3_1 LOSS_S3_5 CLI_RUN_HASH CLI_RUN_SIGTERM CLI_RUN_AGENT_KILLED CLI_RUN_LOCAL_DS)
 
+# The lossy transport against a late reader's history (two participants in
+# one process: no uavsim process).
+add_executable(lossy_history_test lossy_history_test.cpp)
+target_link_libraries(lossy_history_test PRIVATE uavsim_dds GTest::gtest_main uavsim_warnings)
+target_compile_definitions(lossy_history_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+uavsim_domain_definitions(lossy_history_test LOSS_HISTORY)
+gtest_discover_tests(lossy_history_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS integration)
+
 # The rogue participant of rogue_test.cpp.
 add_executable(rogue_publisher rogue_publisher.cpp)
 target_link_libraries(rogue_publisher PRIVATE uavsim_dds uavsim_warnings)

@@ -1,7 +1,7 @@
 // Message loss: every process of the run (world, agents, monitor) sends over
-// Fast DDS's lossy UDPv4 test transport (--loss-percent: data, heartbeat,
-// ack/nack and gap messages dropped at that rate; no shared memory, no
-// data-sharing). Reliable QoS repairs the losses: the run gives the state
+// Fast DDS's UDPv4 test transport (--loss-percent: each datagram dropped at
+// random with that probability, dds/lossy_transport.hpp; no shared memory,
+// no data-sharing). Reliable QoS repairs the losses: the run gives the state
 // hash of the loss-free (in-process) run and the monitor's record is whole.
 // Domains: tests/domains.cmake (LOSS_*).
 #include <cinttypes>
