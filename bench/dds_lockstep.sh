@@ -15,7 +15,8 @@
 # Environment: NS="2 8 16 32 64 128" agent counts; MONITOR=0 to run without
 # the monitor; STEPS_<N> (e.g. STEPS_128=300) overrides STEPS for one N;
 # RUN_TIMEOUT_S (default 900) caps one distributed run (reported as
-# "timeout"); WORLD_ARGS / AGENT_ARGS extra arguments (e.g. a delivery mode);
+# "timeout"); WORLD_ARGS / AGENT_ARGS / MONITOR_ARGS extra arguments (e.g. a
+# delivery mode, `--state-feed agents`);
 # DOMAIN_BASE (default 100) and DOMAIN_COUNT (default 4): runs cycle through
 # DDS domains DOMAIN_BASE .. DOMAIN_BASE+DOMAIN_COUNT-1; DS=1 starts a Fast
 # DDS Discovery Server on 127.0.0.1:DS_PORT (default 11911) for every run
@@ -38,6 +39,7 @@ JOIN_TIMEOUT_S=${JOIN_TIMEOUT_S:-120}
 LOG_DIR=${LOG_DIR:-}
 read -r -a WORLD_EXTRA <<< "${WORLD_ARGS:-}"
 read -r -a AGENT_EXTRA <<< "${AGENT_ARGS:-}"
+read -r -a MONITOR_EXTRA <<< "${MONITOR_ARGS:-}"
 DS=${DS:-0}
 DS_PORT=${DS_PORT:-11911}
 COMMON=()
@@ -122,7 +124,8 @@ for n in $NS; do
       PIDS+=($!)
     fi
     if [ "$MONITOR" = 1 ]; then
-      "$BIN/uavsim-monitor" --domain "$d" "${COMMON[@]}" --out "$WORK/rec" --log-level warn 2>>"$WORK/log" &
+      "$BIN/uavsim-monitor" --domain "$d" "${COMMON[@]}" "${MONITOR_EXTRA[@]}" --out "$WORK/rec" --log-level warn \
+        2>>"$WORK/log" &
       PIDS+=($!); mon=1
     fi
     agents=()

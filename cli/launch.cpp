@@ -122,6 +122,12 @@ void AddRunDistributedOptions(CLI::App& run_cmd, RunDistributedArgs& args) {
   run_cmd.add_option("--out", args.out_dir, "Directory of the monitor's run records")->capture_default_str();
   run_cmd.add_option("--live", args.live_port, "Live view on this TCP port: 3-D web page and foxglove.websocket.v1")
       ->check(CLI::Range(1, 65535));
+  run_cmd
+      .add_option("--state-feed", args.state_feed,
+                  "Where the monitor's recorded states come from: world (one sample a step from the world) or "
+                  "agents (every agent's own samples)")
+      ->check(CLI::IsMember({"world", "agents"}))
+      ->capture_default_str();
   run_cmd.add_flag("-v,--verbose", args.verbosity, "More log output from the processes (repeatable)");
   run_cmd.add_option("--join-timeout-s", args.join_timeout_s, "How long the world waits for its agents")
       ->check(CLI::PositiveNumber)
@@ -209,6 +215,8 @@ int LaunchDistributed(const RunDistributedArgs& args, std::vector<OutcomeFields>
     monitor_args.push_back("--record");
     monitor_args.push_back(args.record_path);
   }
+  monitor_args.push_back("--state-feed");
+  monitor_args.push_back(args.state_feed);
   if (args.live_port) {
     monitor_args.push_back("--live");
     monitor_args.push_back(std::to_string(*args.live_port));

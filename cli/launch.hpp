@@ -36,6 +36,7 @@ struct RunDistributedArgs {
   std::string out_dir = "out";          // --out: the monitor's run records
   std::string record_path;              // --record: the monitor writes this SQLite run record instead
   std::optional<int> live_port;         // --live PORT: the monitor serves the live view (3-D page, Foxglove)
+  std::string state_feed = "world";     // --state-feed: where the monitor's states come from (uavsim-monitor)
   int verbosity = 0;                    // -v (repeatable): children's log level
   double join_timeout_s = 30.0;         // --join-timeout-s
   double lost_deadline_s = 1.5;         // --lost-deadline-s (the floor of the world's adaptive deadline)

@@ -33,7 +33,7 @@ void Node::RenameLogger(const std::string& name) {
 
 double Node::loss_scale() const { return LossTimeoutScale(options_.loss_percent); }
 
-void Node::PublishJoin(JoinWriter& writer, wire::Role role, std::int32_t requested_slot, bool idle) {
+void Node::PublishJoin(JoinWriter& writer, wire::Role role, std::int32_t requested_slot, bool idle, bool reads_states) {
   wire::Join j;
   j.instance_id(instance_id_);
   j.role(role);
@@ -41,6 +41,7 @@ void Node::PublishJoin(JoinWriter& writer, wire::Role role, std::int32_t request
   j.pid(static_cast<std::uint32_t>(::getpid()));
   j.requested_slot(requested_slot);
   j.idle(idle);
+  j.reads_states(reads_states);
   writer.Write(j);
 }
 

@@ -58,7 +58,9 @@ class Node {
   double loss_scale() const;
 
   // Announces this process on uavsim/join.
-  void PublishJoin(JoinWriter& writer, wire::Role role, std::int32_t requested_slot, bool idle);
+  // `reads_states`: a monitor that reads the agents' uavsim/state.
+  void PublishJoin(JoinWriter& writer, wire::Role role, std::int32_t requested_slot, bool idle,
+                   bool reads_states = false);
 
   // Counts a rejected `what` sample ("tick", "state") sent by `source`;
   // logs it the first time per source and counter. `context` prefixes the

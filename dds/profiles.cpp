@@ -17,8 +17,8 @@ using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 const std::vector<std::string>& AllTopics() {
-  static const std::vector<std::string> kAll{kJoinTopic,  kAssignTopic, kTickTopic,
-                                             kStateTopic, kEventTopic,  kOutcomeTopic};
+  static const std::vector<std::string> kAll{kJoinTopic,  kAssignTopic,  kTickTopic, kStateTopic,
+                                             kEventTopic, kOutcomeTopic, kStepsTopic};
   return kAll;
 }
 

@@ -18,6 +18,7 @@ inline constexpr const char* kTickTopic = "tick";
 inline constexpr const char* kStateTopic = "state";
 inline constexpr const char* kEventTopic = "event";
 inline constexpr const char* kOutcomeTopic = "outcome";
+inline constexpr const char* kStepsTopic = "steps";
 const std::vector<std::string>& AllTopics();
 
 std::string TopicName(const std::string& topic);      // "uavsim/state"

@@ -24,5 +24,7 @@ using EventWriter = Writer<wire::Event, wire::EventPubSubType>;
 using EventReader = Reader<wire::Event, wire::EventPubSubType>;
 using OutcomeWriter = Writer<wire::Outcome, wire::OutcomePubSubType>;
 using OutcomeReader = Reader<wire::Outcome, wire::OutcomePubSubType>;
+using StepsWriter = Writer<wire::StepStates, wire::StepStatesPubSubType>;
+using StepsReader = Reader<wire::StepStates, wire::StepStatesPubSubType>;
 
 }  // namespace uavsim::dds

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,14 @@ int main(int argc, char** argv) {
   app.add_option("--repair-wait-s", options.repair_wait_s,
                  "after a run's outcome, wait at most this long for its missing states before recording a gap")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  const std::map<std::string, uavsim::monitor::MonitorOptions::StateFeed> feeds{
+      {"world", uavsim::monitor::MonitorOptions::StateFeed::kWorld},
+      {"agents", uavsim::monitor::MonitorOptions::StateFeed::kAgents}};
+  app.add_option("--state-feed", options.state_feed,
+                 "where the recorded states come from: world (the world's one sample a step of the states it "
+                 "accepted) or agents (every agent's own samples; N deliveries a step)")
+      ->transform(CLI::CheckedTransformer(feeds, CLI::ignore_case))
       ->capture_default_str();
   std::optional<std::uint16_t> live_port;
   uavsim::monitor::LiveServerOptions live;

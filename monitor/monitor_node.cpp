@@ -42,7 +42,13 @@ MonitorNode::MonitorNode(MonitorOptions options)
   dds::Wakeup* w = &node_.wakeup();
   assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w);
   tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w);
-  state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w);
+  // Only one of the two: a reader on uavsim/state would make every agent
+  // send it each state whether it is read or not.
+  if (options_.state_feed == MonitorOptions::StateFeed::kAgents) {
+    state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w);
+  } else {
+    steps_reader_ = std::make_unique<dds::StepsReader>(p, dds::kStepsTopic, w);
+  }
   event_reader_ = std::make_unique<dds::EventReader>(p, dds::kEventTopic, w);
   outcome_reader_ = std::make_unique<dds::OutcomeReader>(p, dds::kOutcomeTopic, w);
   join_writer_ = std::make_unique<dds::JoinWriter>(p, dds::kJoinTopic, w);
@@ -55,7 +61,7 @@ MonitorNode::MonitorNode(MonitorOptions options)
 MonitorNode::~MonitorNode() = default;
 
 int MonitorNode::Run() {
-  node_.PublishJoin(*join_writer_, wire::ROLE_MONITOR, -1, true);
+  node_.PublishJoin(*join_writer_, wire::ROLE_MONITOR, -1, true, state_reader_ != nullptr);
   log().info("recording domain {} into {}", options_.node.domain_id, options_.record_path);
   while (!shutdown_) {
     if (node_.stop().requested()) {
@@ -85,13 +91,17 @@ int MonitorNode::Run() {
         break;
       }
     }
-    // States come one per agent per step: wake once per step's worth of them.
-    std::uint64_t batch = 1;
-    if (current_run_ && runs_.count(*current_run_) > 0) {
-      batch = std::max<std::uint64_t>(1, runs_.at(*current_run_).info.agents);
+    if (state_reader_) {
+      // States come one per agent per step: wake once per step's worth of them.
+      std::uint64_t batch = 1;
+      if (current_run_ && runs_.count(*current_run_) > 0) {
+        batch = std::max<std::uint64_t>(1, runs_.at(*current_run_).info.agents);
+      }
+      state_reader_->WakeWhenUnread(batch);
+      if (state_reader_->unread() >= batch) continue;
+    } else if (steps_reader_->unread() > 0) {
+      continue;
     }
-    state_reader_->WakeWhenUnread(batch);
-    if (state_reader_->unread() >= batch) continue;
     node_.wakeup().WaitFor(std::chrono::milliseconds(100));
   }
   // States may still be on their way when the shutdown comes: give the
@@ -175,7 +185,7 @@ void MonitorNode::HandleAssigns() {
     held.swap(held_);
     for (const auto& h : held) {
       if (h.state.run_id() == a.run_id()) {
-        OnState(h.state, h.source);
+        OnState(h.state, h.source, h.via_world);
       } else {
         held_.push_back(h);
       }
@@ -207,11 +217,33 @@ void MonitorNode::HandleTicks() {
 }
 
 void MonitorNode::HandleStates() {
+  if (steps_reader_) {
+    HandleSteps();
+    return;
+  }
   state_reader_->TakeAll(
       [&](const wire::State& s, const SampleInfo& info) { OnState(s, dds::PrefixOf(info.publication_handle)); });
 }
 
-void MonitorNode::OnState(const wire::State& s, const std::string& source) {
+void MonitorNode::HandleSteps() {
+  steps_reader_->TakeAll([&](const wire::StepStates& b, const SampleInfo& info) {
+    const std::string source = dds::PrefixOf(info.publication_handle);
+    for (const auto& s : b.states()) {
+      // Every state of a step's sample belongs to that run and step.
+      if (s.run_id() != b.run_id() || s.step() != b.step()) {
+        if (const auto it = runs_.find(b.run_id()); it != runs_.end()) {
+          Reject(it->second, dds::Reject::kBadValue, source, "steps");
+        } else {
+          stray_rejects_.Count(dds::Reject::kBadValue, source);
+        }
+        continue;
+      }
+      OnState(s, source, true);
+    }
+  });
+}
+
+void MonitorNode::OnState(const wire::State& s, const std::string& source, bool via_world) {
   if (recorded_runs_.count(s.run_id()) != 0) return;  // late: the run's summary is written
   const auto it = runs_.find(s.run_id());
   if (it == runs_.end() || !it->second.scenario) {
@@ -219,7 +251,7 @@ void MonitorNode::OnState(const wire::State& s, const std::string& source) {
       stray_rejects_.Count(dds::Reject::kWrongRun, held_.front().source);
       held_.pop_front();
     }
-    held_.push_back({s, source});
+    held_.push_back({s, source, via_world});
     return;
   }
   RunData& r = it->second;
@@ -227,10 +259,11 @@ void MonitorNode::OnState(const wire::State& s, const std::string& source) {
   // Nothing runs further than the step limit.
   const std::uint64_t max_step = r.scenario->StepCount();
   std::optional<dds::Reject> bad = dds::CheckState(s, s.run_id(), n, {0, max_step});
-  // Slot k's states come only from the participant assigned slot k.
-  if (!bad && source != r.slot_prefix[s.agent_id()]) bad = dds::Reject::kForeignWriter;
+  // Slot k's states come only from the participant assigned slot k, or
+  // through the world that assigned the run.
+  if (!bad && source != (via_world ? r.world_prefix : r.slot_prefix[s.agent_id()])) bad = dds::Reject::kForeignWriter;
   if (bad) {
-    Reject(r, *bad, source, "state");
+    Reject(r, *bad, source, via_world ? "steps" : "state");
     return;
   }
   if (options_.live) {

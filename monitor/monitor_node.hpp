@@ -38,7 +38,14 @@ struct MonitorOptions {
   // run is recorded at once. The agents stay up as long (--repair-wait-s).
   double repair_wait_s = 10.0;
   double start_timeout_s = 30.0;  // the same before the run's first tick (the world's start phase)
-  LiveFeed* live = nullptr;       // the live view (--live PORT), if any: fed every sample, event and complete step
+  // Where the states come from: kWorld, the world's one sample a step of the
+  // states it accepted (uavsim/steps: 1 delivery a step), or kAgents, every
+  // agent's own samples (uavsim/state: N deliveries a step, and each agent
+  // sends to the monitor as well as to the world). Both record the same
+  // states bit for bit; kWorld measured faster (docs/PERFORMANCE.md).
+  enum class StateFeed { kWorld, kAgents };
+  StateFeed state_feed = StateFeed::kWorld;
+  LiveFeed* live = nullptr;  // the live view (--live PORT), if any: fed every sample, event and complete step
 };
 
 class MonitorNode {
@@ -68,7 +75,10 @@ class MonitorNode {
   void HandleStates();
   // One state sample sent by participant `source`; held while its run has no
   // assignment (it may come first), validated once it has one.
-  void OnState(const wire::State& s, const std::string& source);
+  // `via_world`: from the world's uavsim/steps, so `source` must be the
+  // run's world instead of the slot's agent.
+  void OnState(const wire::State& s, const std::string& source, bool via_world = false);
+  void HandleSteps();
   // Counts a rejected sample of `r`; logs it the first time per source.
   void Reject(RunData& r, dds::Reject why, const std::string& source, const std::string& what);
   void HandleEvents();
@@ -94,7 +104,8 @@ class MonitorNode {
   dds::WorldWatchdog world_;
   std::unique_ptr<dds::AssignReader> assign_reader_;
   std::unique_ptr<dds::TickReader> tick_reader_;
-  std::unique_ptr<dds::StateReader> state_reader_;
+  std::unique_ptr<dds::StateReader> state_reader_;  // StateFeed::kAgents only
+  std::unique_ptr<dds::StepsReader> steps_reader_;  // StateFeed::kWorld only
   std::unique_ptr<dds::EventReader> event_reader_;
   std::unique_ptr<dds::OutcomeReader> outcome_reader_;
   std::unique_ptr<dds::JoinWriter> join_writer_;
@@ -104,6 +115,7 @@ class MonitorNode {
   struct HeldState {
     wire::State state;
     std::string source;
+    bool via_world = false;
   };
   std::deque<HeldState> held_;
   std::set<std::uint64_t> recorded_runs_;  // runs whose summary is written: late samples dropped

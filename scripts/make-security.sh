@@ -140,8 +140,8 @@ EOF
   sign "$dir/permissions.xml" "$dir/permissions.p7s"
 }
 
-make_identity world "assign tick event outcome" "join state"
-make_identity monitor "join" "assign tick state event outcome"
+make_identity world "assign tick event outcome steps" "join state"
+make_identity monitor "join" "assign tick state event outcome steps"
 make_identity agent "join state" "assign tick state"
 i=0
 while [ "$i" -lt "$n_agents" ]; do

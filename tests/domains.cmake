@@ -91,6 +91,7 @@ uavsim_domains(MONTECARLO_DISTRIBUTED 150)
 uavsim_domains(MONITOR_RESTART 151 152)          # db, file
 uavsim_domains(DDS_RECORD 180 182)               # s1, s2, s3
 uavsim_domains(DDS_MONITOR_KILLED 183)
+uavsim_domains(DDS_RECORD_AGENTS_FEED 184)       # the S3 record with --state-feed agents
 # tests/integration/ C++ tests
 uavsim_domains(DETERMINISM_S1 201)
 uavsim_domains(DETERMINISM_S2 202)

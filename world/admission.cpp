@@ -43,6 +43,7 @@ void Admission::OnJoin(const wire::Join& j, const std::string& from, const std::
   p.pid = j.pid();
   p.requested_slot = j.requested_slot();
   p.idle = j.idle();
+  p.reads_states = j.reads_states();
   p.prefix = from;
   log_.trace("join sample from {}", p.prefix);
   if (is_new) {
@@ -61,11 +62,11 @@ void Admission::OnLeft(const std::string& instance) {
   by_handle_.erase(it);
 }
 
-std::vector<Peer> Admission::Ready(wire::Role role, const std::function<bool(const std::string&)>& reachable) const {
+std::vector<Peer> Admission::Ready(wire::Role role, const std::function<bool(const Peer&)>& reachable) const {
   std::vector<Peer> out;
   for (const auto& kv : peers_) {
     const Peer& p = kv.second;
-    if (p.role == role && p.idle && reachable(p.prefix)) out.push_back(p);
+    if (p.role == role && p.idle && reachable(p)) out.push_back(p);
   }
   std::sort(out.begin(), out.end(), [](const Peer& a, const Peer& b) { return a.join_order < b.join_order; });
   return out;

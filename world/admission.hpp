@@ -23,7 +23,8 @@ struct Peer {
   std::uint32_t pid = 0;
   std::int32_t requested_slot = -1;
   bool idle = true;
-  std::string prefix;  // participant GUID prefix (from the join sample)
+  bool reads_states = false;  // a monitor reading uavsim/state (not the world's uavsim/steps)
+  std::string prefix;         // participant GUID prefix (from the join sample)
   std::uint64_t join_order = 0;
 };
 
@@ -40,9 +41,9 @@ class Admission {
   void OnJoin(const wire::Join& join, const std::string& from, const std::string& instance);
   void OnLeft(const std::string& instance);
 
-  // Peers of `role` that are idle and for which `reachable(prefix)` holds,
+  // Peers of `role` that are idle and for which `reachable(peer)` holds,
   // in join order.
-  std::vector<Peer> Ready(wire::Role role, const std::function<bool(const std::string&)>& reachable) const;
+  std::vector<Peer> Ready(wire::Role role, const std::function<bool(const Peer&)>& reachable) const;
   std::size_t Count(wire::Role role) const;
   void MarkBusy(const std::string& instance_id);
 

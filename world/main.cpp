@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
   app.add_option("--start-timeout-s", options.start_timeout_s,
                  "give up on the agents whose state 0 has not come when none came for this long")
       ->check(CLI::PositiveNumber);
+  app.add_option("--repair-wait-s", options.repair_wait_s,
+                 "before the shutdown command, wait at most this long until the monitors acknowledged every step")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--lost-deadline-s", options.lost_deadline_s,
                  "declare an agent lost after this silence while steps are fast (the deadline's floor)")
       ->check(CLI::PositiveNumber);

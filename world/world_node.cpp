@@ -1,5 +1,6 @@
 #include "world/world_node.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/hex.hpp"
@@ -22,6 +23,7 @@ WorldOptions Scaled(WorldOptions o) {
   if (const double f = dds::LossTimeoutScale(o.node.loss_percent); f > 1.0) {
     o.lost_deadline_s *= f;
     o.start_timeout_s *= f;
+    o.repair_wait_s *= f;
   }
   return o;
 }
@@ -47,25 +49,29 @@ WorldNode::WorldNode(core::Scenario scenario, WorldOptions options)
   tick_writer_ = std::make_unique<dds::TickWriter>(p, dds::kTickTopic, w);
   event_writer_ = std::make_unique<dds::EventWriter>(p, dds::kEventTopic, w);
   outcome_writer_ = std::make_unique<dds::OutcomeWriter>(p, dds::kOutcomeTopic, w);
+  steps_writer_ = std::make_unique<dds::StepsWriter>(p, dds::kStepsTopic, w);
   state_reader_ = std::make_unique<dds::StateReader>(p, dds::kStateTopic, w);
   join_reader_ = std::make_unique<dds::JoinReader>(p, dds::kJoinTopic, w);
 }
 
 WorldNode::~WorldNode() = default;
 
-bool WorldNode::Reachable(const std::string& prefix, bool agent) const {
-  // Agents read assign and tick and write state; monitors read all but join.
+bool WorldNode::Reachable(const Peer& peer) const {
+  // Agents read assign and tick and write state; monitors read assign, tick,
+  // event, outcome and (unless they read the agents' states) steps.
+  const std::string& prefix = peer.prefix;
   const bool common = assign_writer_->matched().Has(prefix) && tick_writer_->matched().Has(prefix);
-  if (agent) return common && state_reader_->matched().Has(prefix);
-  return common && event_writer_->matched().Has(prefix) && outcome_writer_->matched().Has(prefix);
+  if (peer.role == wire::ROLE_AGENT) return common && state_reader_->matched().Has(prefix);
+  return common && event_writer_->matched().Has(prefix) && outcome_writer_->matched().Has(prefix) &&
+         (peer.reads_states || steps_writer_->matched().Has(prefix));
 }
 
 bool WorldNode::WaitForPeers(std::vector<Peer>& agents, std::vector<Peer>& monitors) {
   const auto deadline = Clock::now() + Seconds(options_.join_timeout_s);
   for (;;) {
     admission_.Update(*join_reader_);
-    agents = admission_.Ready(wire::ROLE_AGENT, [&](const std::string& p) { return Reachable(p, true); });
-    monitors = admission_.Ready(wire::ROLE_MONITOR, [&](const std::string& p) { return Reachable(p, false); });
+    agents = admission_.Ready(wire::ROLE_AGENT, [&](const Peer& p) { return Reachable(p); });
+    monitors = admission_.Ready(wire::ROLE_MONITOR, [&](const Peer& p) { return Reachable(p); });
     if (agents.size() >= options_.agents && monitors.size() >= options_.monitors) {
       agents.resize(options_.agents);
       return true;
@@ -116,6 +122,15 @@ void WorldNode::PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s
   tick_writer_->Write(t);
 }
 
+void WorldNode::PublishSteps(std::uint64_t run_id, std::uint64_t step) {
+  wire::StepStates batch;
+  batch.run_id(run_id);
+  batch.step(step);
+  batch.states(std::move(accepted_));
+  accepted_.clear();
+  steps_writer_->Write(batch);
+}
+
 void WorldNode::PublishEvents(std::uint64_t run_id, const std::vector<core::Event>& events) {
   for (const auto& e : events) {
     event_writer_->Write(dds::ToWire(e, run_id));
@@ -138,6 +153,7 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
   std::size_t remaining = expect.size();
   got.clear();
   missing.clear();
+  accepted_.clear();
   for (;;) {
     state_reader_->TakeAll([&](const wire::State& s, const eprosima::fastdds::dds::SampleInfo& info) {
       std::optional<dds::Reject> bad = dds::CheckState(s, run_id, n, {step, step});
@@ -153,6 +169,7 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
       if (have[s.agent_id()] || std::find(expect.begin(), expect.end(), s.agent_id()) == expect.end()) return;
       have[s.agent_id()] = true;
       got.push_back(dds::FromWire(s));
+      accepted_.push_back(s);
       compute_s[s.agent_id()] = s.compute_time_s();
       --remaining;
       if (progress_s > 0.0) deadline = std::max(deadline, Clock::now() + Seconds(progress_s));
@@ -185,6 +202,8 @@ bool WorldNode::Collect(std::uint64_t run_id, std::uint64_t step, const std::vec
   }
   state_reader_->WakeWhenUnread(dds::StateReader::kNeverWake);  // until the next Collect
   std::sort(missing.begin(), missing.end());                    // in slot order, however they went missing
+  std::sort(accepted_.begin(), accepted_.end(),
+            [](const wire::State& a, const wire::State& b) { return a.agent_id() < b.agent_id(); });
   return true;
 }
 
@@ -206,8 +225,16 @@ void WorldNode::Shutdown() {
   // Fast DDS 2.9 reports TRANSIENT_LOCAL writers as never fully acknowledged
   // here (measured), so this wait is short and only best effort.
   const bool outcome_acked = outcome_writer_->WaitForAcknowledgments(0.3);
-  log().debug("acknowledgments: events {}, outcome {} after {:.3f} s", events_acked ? "all" : "not all",
-              outcome_acked ? "all" : "not all", std::chrono::duration<double>(Clock::now() - t0).count());
+  // The monitors record from uavsim/steps: let them repair the last steps
+  // (a signal ends the wait).
+  const auto until = Clock::now() + Seconds(stop().requested() ? 0.0 : options_.repair_wait_s);
+  bool steps_acked = steps_writer_->WaitForAcknowledgments(0.1);
+  while (!steps_acked && Clock::now() < until && !stop().requested()) {
+    steps_acked = steps_writer_->WaitForAcknowledgments(0.1);
+  }
+  log().debug("acknowledgments: events {}, outcome {}, steps {} after {:.3f} s", events_acked ? "all" : "not all",
+              outcome_acked ? "all" : "not all", steps_acked ? "all" : "not all",
+              std::chrono::duration<double>(Clock::now() - t0).count());
   if (!options_.keep_agents) {
     PublishTick(0, 0, 0.0, {}, wire::TICK_SHUTDOWN);
     if (!tick_writer_->WaitForAcknowledgments(wait_s)) {

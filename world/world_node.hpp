@@ -48,6 +48,10 @@ struct WorldOptions {
   bool hub_delivery = true;  // false: peer-to-peer (every agent reads every state)
   bool keep_agents = false;  // no shutdown command at exit
   bool progress = false;     // "progress K TOTAL" lines on stdout
+  // Before the shutdown command, how long at most to wait until every
+  // monitor acknowledged the last steps' states (uavsim/steps; repairs of
+  // lost deliveries); ends as soon as they have.
+  double repair_wait_s = 10.0;
 };
 
 class WorldNode {
@@ -62,7 +66,7 @@ class WorldNode {
  private:
   using Clock = std::chrono::steady_clock;
   bool WaitForPeers(std::vector<Peer>& agents, std::vector<Peer>& monitors);
-  bool Reachable(const std::string& prefix, bool agent) const;
+  bool Reachable(const Peer& peer) const;
   // One run; returns an exit code (dds::kExitOk when it completed).
   int RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, const std::vector<Peer>& monitors);
   // Waits for the states `step` of `expect` (agent ids); fills `got`. Ids
@@ -71,7 +75,8 @@ class WorldNode {
   // deadline to at least `progress_s` from then: the wait ends when none
   // came for that long (state 0: the agents of a large run start over many
   // seconds on a loaded machine, and are not lost while they keep coming).
-  // Returns false if interrupted.
+  // The accepted samples themselves, in slot order, wait in `accepted_`
+  // for PublishSteps. Returns false if interrupted.
   bool Collect(std::uint64_t run_id, std::uint64_t step, const std::vector<std::uint32_t>& expect,
                Clock::time_point deadline, std::vector<core::AgentState>& got, std::vector<std::uint32_t>& missing,
                std::vector<double>& compute_s, double progress_s = 0.0);
@@ -79,6 +84,9 @@ class WorldNode {
   void PublishTick(std::uint64_t run_id, std::uint64_t k, double time_s, const std::vector<std::uint32_t>& active,
                    wire::TickCommand command, const std::vector<core::SensedAgent>& sensed = {});
   void PublishEvents(std::uint64_t run_id, const std::vector<core::Event>& events);
+  // The states of `step` that the last Collect accepted, in one sample for
+  // the monitors (uavsim/steps).
+  void PublishSteps(std::uint64_t run_id, std::uint64_t step);
   void Progress(std::uint64_t k, bool force);
   void Shutdown();
   spdlog::logger& log() { return node_.log(); }
@@ -93,11 +101,13 @@ class WorldNode {
   std::unique_ptr<dds::TickWriter> tick_writer_;
   std::unique_ptr<dds::EventWriter> event_writer_;
   std::unique_ptr<dds::OutcomeWriter> outcome_writer_;
+  std::unique_ptr<dds::StepsWriter> steps_writer_;
   std::unique_ptr<dds::JoinReader> join_reader_;
   std::unique_ptr<dds::StateReader> state_reader_;
   Admission admission_;
   std::vector<std::string> slot_prefix_;  // participant of each slot in the current run
   dds::RejectCounter run_rejects_;        // state samples rejected in the current run
+  std::vector<wire::State> accepted_;     // the last Collect's samples
   Clock::time_point last_progress_;
 };
 

@@ -32,11 +32,14 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
   slot_prefix_.assign(n, std::string());
   run_rejects_.Reset();
   for (std::size_t i = 0; i < agents.size(); ++i) slot_prefix_[plan[i]] = agents[i].prefix;
-  // Every state writer must reach the world and the monitors, and with
+  // Every state writer must reach the world, the monitors that read the
+  // agents' states (the others get the world's uavsim/steps), and with
   // peer-to-peer delivery each agent's reader (its own included: Fast DDS
   // matches endpoints of one participant), named by participant.
   std::vector<std::string> state_readers{node_.participant().prefix()};
-  for (const auto& m : monitors) state_readers.push_back(m.prefix);
+  for (const auto& m : monitors) {
+    if (m.reads_states) state_readers.push_back(m.prefix);
+  }
   if (!options_.hub_delivery) state_readers.insert(state_readers.end(), slot_prefix_.begin(), slot_prefix_.end());
   const auto assign_start = Clock::now();
   for (std::size_t i = 0; i < agents.size(); ++i) {
@@ -98,6 +101,9 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
   double longest_deadline_s = deadline.deadline_s();
   const auto wall_start = Clock::now();
   const double tick_period_s = scenario_.dt_s / options_.speed;
+  // A completed step's states go to the monitors after the next tick, off
+  // the lockstep's critical path.
+  std::optional<std::uint64_t> unpublished;
   while (!lockstep.finished() && !interrupted) {
     const std::uint64_t k = lockstep.step();
     const std::vector<std::uint32_t> active = lockstep.Active();
@@ -108,6 +114,8 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
     PublishTick(run_id, k, lockstep.time_s(), active, wire::TICK_STEP,
                 options_.hub_delivery ? core::SensedSnapshot(lockstep.states()) : std::vector<core::SensedAgent>{});
     const auto ticked_at = Clock::now();
+    if (unpublished) PublishSteps(run_id, *unpublished);
+    unpublished.reset();
     // Before the first completed step nothing is known about this machine's
     // pace (a loaded machine's first step can take seconds): the start
     // timeout applies, as for state 0.
@@ -139,8 +147,10 @@ int WorldNode::RunOnce(std::uint64_t seed, const std::vector<Peer>& agents, cons
       }
     }
     PublishEvents(run_id, lockstep.Complete(got));
+    unpublished = lockstep.step();
     Progress(lockstep.step(), false);
   }
+  if (unpublished) PublishSteps(run_id, *unpublished);
   if (interrupted) {
     log().warn("interrupted by signal {}: aborting the run", stop().signal());
     lockstep.Abort();

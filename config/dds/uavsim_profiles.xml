@@ -268,6 +268,36 @@
       </qos>
     </data_reader>
 
+    <!-- steps: world -> monitors, one sample a step with every state the
+         world accepted (the monitor's state feed). Like the states: depth
+         256 for a monitor that falls behind, TRANSIENT_LOCAL for one matched
+         late or restarted; dynamic history memory, since the sample's size
+         grows with the agents and their decisions. -->
+    <data_writer profile_name="uavsim.steps.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="uavsim.steps.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_reader>
+
     <!-- event: world -> all; every event must reach the monitor. The world
          keeps its last 1000 events (TRANSIENT_LOCAL) so that a monitor
          restarted mid-run gets those its killed predecessor had not

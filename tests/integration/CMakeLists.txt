@@ -53,6 +53,14 @@ if(TARGET uavsim)
     set_tests_properties(dds_record_check_${s} PROPERTIES TIMEOUT 120 LABELS integration)
     math(EXPR dds_record_domain "${dds_record_domain} + 1")
   endforeach()
+  # The same record with the monitor reading every agent's states instead of
+  # the world's one sample a step (--state-feed agents).
+  add_test(NAME dds_record_check_s3_concentric_agents_feed COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_record_test.sh
+    $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR}/config/scenarios/s3_concentric.yaml
+    ${PROJECT_SOURCE_DIR}/config/checks/s3_concentric.yaml ${UAVSIM_DOMAIN_DDS_RECORD_AGENTS_FEED}
+    ${CMAKE_CURRENT_BINARY_DIR}/dds_record_s3_agents_feed.db ${CMAKE_CURRENT_BINARY_DIR}/out/dds_record_s3_agents_feed
+    agents)
+  set_tests_properties(dds_record_check_s3_concentric_agents_feed PROPERTIES TIMEOUT 120 LABELS integration)
 endif()
 
 # A monitor killed with SIGKILL mid-run leaves a valid record with every

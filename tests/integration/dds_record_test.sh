@@ -7,13 +7,15 @@
 # on timeout SIGTERM to uavsim's PID, which stops its children, then
 # SIGKILL), then `uavsim check DB CHECKS`. UAVSIM_TEST_VERBOSE="-v -v" in the
 # environment passes -v -v to uavsim run (children's debug logs).
-# Usage: dds_record_test.sh UAVSIM SCENARIO CHECKS DOMAIN DB OUT_DIR
+# Usage: dds_record_test.sh UAVSIM SCENARIO CHECKS DOMAIN DB OUT_DIR [FEED]
+#   FEED: the monitor's --state-feed (default: uavsim run's, world)
 set -u
-uavsim=$1 scenario=$2 checks=$3 domain=$4 db=$5 out=$6
+uavsim=$1 scenario=$2 checks=$3 domain=$4 db=$5 out=$6 feed=${7:-world}
 timeout_s=90
 rm -f "$db" "$db-wal" "$db-shm"
 mkdir -p "$out"
-"$uavsim" run "$scenario" --seed 1 --domain "$domain" --record "$db" --out "$out" ${UAVSIM_TEST_VERBOSE:-} &
+"$uavsim" run "$scenario" --seed 1 --domain "$domain" --record "$db" --out "$out" --state-feed "$feed" \
+  ${UAVSIM_TEST_VERBOSE:-} &
 pid=$!
 waited=0
 while kill -0 "$pid" 2>/dev/null; do

@@ -53,6 +53,7 @@ int RogueMain(int argc, char** argv) {
   dds::StateReader states(participant, dds::kStateTopic);
   dds::StateWriter state_writer(participant, dds::kStateTopic);
   dds::TickWriter tick_writer(participant, dds::kTickTopic);
+  dds::StepsWriter steps_writer(participant, dds::kStepsTopic);
   std::printf("rogue participant %s\n", participant.prefix().c_str());
   std::fflush(stdout);
 
@@ -92,6 +93,13 @@ int RogueMain(int argc, char** argv) {
       base.step(k + 1);
       auto send = [&](wire::State s, const char* kind) {
         state_writer.Write(s);
+        // The same state forged as the world's record of its step, for a
+        // monitor that reads uavsim/steps.
+        wire::StepStates forged;
+        forged.run_id(s.run_id());
+        forged.step(s.step());
+        forged.states({s});
+        steps_writer.Write(forged);
         sent.Add(kind);
       };
       wire::State s = base;

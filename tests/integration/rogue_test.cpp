@@ -41,13 +41,15 @@ void ExpectKinds(const std::string& what, const std::string& line, const std::ve
 // `p2p`: the world runs with --delivery p2p (agents read every state, so they
 // see and must reject the rogue's states too); otherwise hub delivery, where
 // agents read no states and only the rogue's oversized ticks reach them.
-void RogueRun(const std::string& name, int domain, bool p2p) {
+// `feed`: the monitor's --state-feed; the rogue forges every bad state both
+// on uavsim/state and as the world's uavsim/steps, so either feed meets them.
+void RogueRun(const std::string& name, int domain, bool p2p, const std::string& feed = "world") {
   const core::Scenario scenario = loader::LoadScenarioFile(Scenario(name));
   const core::RunResult reference = core::RunInProcess(scenario, scenario.default_seed);
   const long separation_rows = SeparationRows(scenario, reference);
 
   Nodes nodes("rogue_" + name + (p2p ? "_p2p" : ""), domain);
-  cli::ChildProcess& monitor = nodes.StartMonitor();
+  cli::ChildProcess& monitor = nodes.StartMonitor({"--state-feed", feed});
   for (std::size_t i = 0; i < scenario.agents.size(); ++i) nodes.StartAgent();
   cli::ChildProcess& rogue = nodes.StartProgram(
       "rogue", UAVSIM_ROGUE, {"--domain", std::to_string(domain), "--rounds", "40", "--timeout-s", "60"});
@@ -116,7 +118,8 @@ void RogueRun(const std::string& name, int domain, bool p2p) {
 
 TEST(RogueInput, S2HeadOnRejectsRogueSamplesHashUnchanged) { RogueRun("s2_head_on", UAVSIM_DOMAIN_ROGUE_S2, false); }
 TEST(RogueInput, S3ConcentricRejectsRogueSamplesHashUnchanged) {
-  RogueRun("s3_concentric", UAVSIM_DOMAIN_ROGUE_S3, false);
+  // The monitor reads the agents' own states here (the other two: the world's).
+  RogueRun("s3_concentric", UAVSIM_DOMAIN_ROGUE_S3, false, "agents");
 }
 TEST(RogueInput, S2HeadOnPeerToPeerRejectsRogueSamplesHashUnchanged) {
   RogueRun("s2_head_on", UAVSIM_DOMAIN_ROGUE_S2_P2P, true);

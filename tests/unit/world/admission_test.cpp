@@ -26,7 +26,7 @@ wire::Join MakeJoin(const std::string& id, wire::Role role, int slot = -1, bool 
   return j;
 }
 
-const auto kAll = [](const std::string&) { return true; };
+const auto kAll = [](const Peer&) { return true; };
 
 TEST(Admission, ReadyPeersAreIdleReachableAndInJoinOrder) {
   Admission a(Log());
@@ -41,16 +41,31 @@ TEST(Admission, ReadyPeersAreIdleReachableAndInJoinOrder) {
   EXPECT_EQ(ready[0].instance_id, "b") << "join order, not name order";
   EXPECT_EQ(ready[1].instance_id, "a");
   EXPECT_EQ(ready[0].prefix, "pb");
-  ready = a.Ready(wire::ROLE_AGENT, [](const std::string& p) { return p != "pb"; });
+  ready = a.Ready(wire::ROLE_AGENT, [](const Peer& p) { return p.prefix != "pb"; });
   ASSERT_EQ(ready.size(), 1u);
   EXPECT_EQ(ready[0].instance_id, "a") << "an unreachable peer is not ready";
   a.MarkBusy("a");
-  EXPECT_TRUE(a.Ready(wire::ROLE_AGENT, [](const std::string& p) { return p != "pb"; }).empty());
+  EXPECT_TRUE(a.Ready(wire::ROLE_AGENT, [](const Peer& p) { return p.prefix != "pb"; }).empty());
   // A later idle join (the agent finished its run) makes it ready again, keeping its join order.
   a.OnJoin(MakeJoin("a", wire::ROLE_AGENT), "pa", "ha");
   ready = a.Ready(wire::ROLE_AGENT, kAll);
   ASSERT_EQ(ready.size(), 2u);
   EXPECT_EQ(ready[0].instance_id, "b");
+}
+
+TEST(Admission, AMonitorSaysWhetherItReadsTheAgentsStates) {
+  Admission a(Log());
+  wire::Join reads = MakeJoin("m1", wire::ROLE_MONITOR);
+  reads.reads_states(true);
+  a.OnJoin(reads, "p1", "h1");
+  a.OnJoin(MakeJoin("m2", wire::ROLE_MONITOR), "p2", "h2");
+  const auto ready = a.Ready(wire::ROLE_MONITOR, [](const Peer& p) { return !p.reads_states; });
+  ASSERT_EQ(ready.size(), 1u);
+  EXPECT_EQ(ready[0].instance_id, "m2");
+  const auto all = a.Ready(wire::ROLE_MONITOR, kAll);
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_TRUE(all[0].reads_states);
+  EXPECT_FALSE(all[1].reads_states);
 }
 
 TEST(Admission, AnInstanceIdBelongsToTheParticipantThatAnnouncedItFirst) {
