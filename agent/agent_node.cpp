@@ -90,7 +90,7 @@ int AgentNode::Run() {
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states;
   // a signal (the launcher stopping us) ends the wait.
-  const auto until = Clock::now() + Seconds(std::max(options_.repair_wait_s, options_.world_timeout_s));
+  const auto until = Clock::now() + Seconds(options_.repair_wait_s);
   bool acked = state_writer_->WaitForAcknowledgments(0.1);
   while (!acked && Clock::now() < until && !node_.stop().requested())
     acked = state_writer_->WaitForAcknowledgments(0.1);

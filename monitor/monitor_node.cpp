@@ -109,8 +109,8 @@ int MonitorNode::Run() {
   const auto pending = [&] {
     return std::any_of(runs_.begin(), runs_.end(), [](const auto& kv) { return kv.second.summary.has_value(); });
   };
-  const auto drain_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                                              std::max({2.0, options_.world_timeout_s, options_.repair_wait_s})));
+  const auto drain_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(std::max(2.0, options_.repair_wait_s)));
   while (pending() && Clock::now() < drain_until && !node_.stop().requested()) {
     HandleAssigns();
     HandleTicks();
@@ -282,8 +282,7 @@ void MonitorNode::Reject(RunData& r, dds::Reject why, const std::string& source,
 bool MonitorNode::FinishRun(RunData& r, bool give_up) {
   // Lost samples are repaired within a few heartbeats (more under loss):
   // the record waits up to the repair wait for the last steps.
-  const bool overdue =
-      give_up || Clock::now() - r.summary_at > dds::Seconds(std::max(options_.repair_wait_s, options_.world_timeout_s));
+  const bool overdue = give_up || Clock::now() - r.summary_at > dds::Seconds(options_.repair_wait_s);
   recorder_->SetRejected(r.info.run_id, r.rejects.Summary());
   return recorder_->Service(r.info.run_id, overdue);
 }

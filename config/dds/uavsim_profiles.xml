@@ -178,8 +178,9 @@
 
     <!-- tick: world -> all. Lockstep means at most one tick is in flight for
          the agents, but the monitor may fall behind a fast run: depth 256
-         lets the 0.1 s heartbeat repair a lost delivery to it. The 1 s
-         writer liveliness lets agents notice a killed world quickly. -->
+         lets the 0.1 s heartbeat repair a lost delivery to it. The writer
+         offers a 1 s liveliness (another vendor's reader may ask for it);
+         our readers do not track it (uavsim.tick.reader). -->
     <data_writer profile_name="uavsim.tick.writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
@@ -208,20 +209,24 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <!-- Tracked on purpose, although it costs an event-thread wake-up per
-             tick: without it the lockstep ran 14-36 % faster, but under 5 %
-             loss and heavy load a monitor's record then lost an agent's
-             states in 5 of 77 stress rounds (0 of 20 with it, but main's
-             CI then failed once the same way with it); see
-             docs/PERFORMANCE.md section 9. -->
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
-        </liveliness>
+        <!-- No liveliness requested (the default: an infinite lease), although
+             the writer offers 1 s. A reader that tracks a writer's lease
+             re-arms its liveliness timer on every sample it receives (Fast
+             DDS 2.9, LivelinessManager::assert_liveliness): a wake-up of the
+             event thread per tick in every agent and monitor. Without it the
+             8-agent lockstep ran 947.8 against 799.3 steps/s (median of 5
+             interleaved pairs, docs/PERFORMANCE.md section 9). A killed world
+             is still noticed: no tick for the adaptive deadline
+             (dds::WorldWatchdog, 3 s floor while runs are fast), or its
+             participant's lease. Taken back once because a monitor's record
+             then lost states under 5 % loss; that was the lossy test
+             transport's own stall (PERFORMANCE.md section 10): with loss per
+             datagram, 30 stress rounds passed. -->
       </qos>
     </data_reader>
 
-    <!-- state: agent -> all, keyed by agent id. The world and the agents
+    <!-- state: agent -> world (and a monitor with state feed agents, and
+         the agents with peer-to-peer delivery), keyed by agent id. The world and the agents
          consume states k and k+1 only (lockstep), but the monitor records
          every state and may fall behind a fast run (a preempted process, a
          delivery lost and repaired by the 0.1 s heartbeat, i.e. ~150 steps
