@@ -242,7 +242,8 @@ int Run(const Options& opt) {
   for (const std::string& m : modes) {
     if (m != kScenarioMode && !core::PresetConfig(m)) {
       std::cerr << "uavsim: error: montecarlo: --modes: unknown mode '" << m
-                << "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, "
+                << "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval-v4, "
+                   "interval, "
                    "scenario)\n";
       return 2;
     }
@@ -373,7 +374,7 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--modes", opt->modes,
                   "Comma-separated: off, point, orca, interval-paper, interval-greedy, interval-free-heading, "
-                  "interval, scenario (the file's own algorithm)")
+                  "interval-v4, interval, scenario (the file's own algorithm)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
             const std::vector<std::string> modes = SplitModes(value);
@@ -381,7 +382,8 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
             for (const std::string& m : modes) {
               if (m != kScenarioMode && !core::PresetConfig(m)) {
                 return "unknown mode '" + m +
-                       "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval, "
+                       "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, "
+                       "interval-v4, interval, "
                        "scenario)";
               }
             }

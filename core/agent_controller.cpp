@@ -142,6 +142,12 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
             k.position_radius_m = BoxRadius(m.relative_position_m);
             k.velocity_radius_mps = BoxRadius(*c);
             if (ac.cone_growth_limit_s > 0.0) k.growth_limit_s = ac.cone_growth_limit_s;
+            if (ac.cone_uncertainty == ConeUncertainty::kBox) {
+              k.box = true;
+              k.position_half_m = Eigen::Vector3d(m.relative_position_m.x.Radius(), m.relative_position_m.y.Radius(),
+                                                  m.relative_position_m.z.Radius());
+              k.velocity_half_mps = Eigen::Vector3d(c->x.Radius(), c->y.Radius(), c->z.Radius());
+            }
           }
           cones.push_back(k);
           cone_index.push_back(out.decision.obstacles.size());

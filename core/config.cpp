@@ -3,7 +3,8 @@
 namespace uavsim::core {
 
 std::vector<std::string> PresetNames() {
-  return {"off", "point", "orca", "interval-paper", "interval-greedy", "interval-free-heading", "interval"};
+  return {"off",         "point",   "orca", "interval-paper", "interval-greedy", "interval-free-heading",
+          "interval-v4", "interval"};
 }
 
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
@@ -30,6 +31,13 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
     c.estimator.window_samples = 8;
     c.estimator.rel_accel_bound_mps2 = 1.0;
     c.control.kp = 0.3;
+    c.avoidance.cone_uncertainty = ConeUncertainty::kSphere;  // no cones: the same commands either way
+    return c;
+  }
+  if (name == "interval-v4") {
+    // The default of issue 12's fourth round: the free-heading cones grow
+    // with the circumscribed spheres of the boxes [S] and [v_b].
+    c.avoidance.cone_uncertainty = ConeUncertainty::kSphere;
     return c;
   }
   if (name == "interval-free-heading") {
@@ -56,6 +64,7 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
     c.avoidance.negative_tau = NegativeTau::kClip;
     c.avoidance.unusable_set = UnusableSet::kDiscard;
     c.avoidance.tau_horizon_s = 0.0;
+    c.avoidance.cone_uncertainty = ConeUncertainty::kSphere;  // no cones: the same commands either way
     return c;
   }
   return std::nullopt;
@@ -103,6 +112,7 @@ const char* ToString(EstimatorFrame f) { return f == EstimatorFrame::kRelative ?
 const char* ToString(BlockedChoice b) {
   return b == BlockedChoice::kLeastIntrusion ? "least-intrusion" : "midpoint-clearance";
 }
+const char* ToString(ConeUncertainty u) { return u == ConeUncertainty::kSphere ? "sphere" : "box"; }
 const char* ToString(WaypointCapture w) { return w == WaypointCapture::kPd ? "pd" : "turn-circle"; }
 
 }  // namespace uavsim::core

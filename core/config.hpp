@@ -93,6 +93,15 @@ enum class BlockedChoice {
                        // (the position box kept): the nearest conflict decides,
                        // not the box's far-future growth
 };
+// How the free-heading cones enclose the boxes [S] and [v_b] (issue 12, fifth
+// round). Both are sound: every member of the boxes is covered.
+enum class ConeUncertainty {
+  kSphere,  // spheres circumscribing the boxes: a safe radius R + |rad [S]| +
+            // |rad [v_b]| t around the midpoint motion (Euclidean radii)
+  kBox,     // the boxes themselves: {s + u t : s in [S], u in [v_b] - v} is a
+            // box (per-axis radii rad [S] + rad [v_b] t); the margin is its
+            // signed distance from the agent minus R (core/free_heading.hpp)
+};
 // Way-point guidance near the way-point (ALGORITHM.md §6).
 enum class WaypointCapture {
   kPd,          // Eq. 17 on the heading error everywhere (paper)
@@ -176,6 +185,12 @@ struct AvoidanceConfig {
   // Off in every preset: 2.5 s and 5 s let ring_32 collide in 9-11 runs of
   // 100 (docs/RESULTS.md, fourth round).
   double cone_growth_limit_s = 0.0;
+  // The cones' enclosure of the boxes: kBox is never more conservative than
+  // kSphere (the box lies inside its circumscribed sphere). kBox is the
+  // default since issue 12's fifth round (7 collided runs of 1450 in its
+  // evaluation set against 14, and 16 of 3100 against 33 on fresh seeds:
+  // docs/RESULTS.md); "interval-v4" keeps kSphere.
+  ConeUncertainty cone_uncertainty = ConeUncertainty::kBox;
   // ORCA (core/orca.hpp): the time horizon of the truncated velocity obstacle.
   double orca_horizon_s = 10.0;
 };
@@ -227,7 +242,9 @@ struct AlgorithmConfig {
 // "interval-greedy" (the defaults before issue 12: greedy intersection, PD
 // guidance, estimator window 8 and 1 m/s^2), "interval-free-heading"
 // (free-heading resolution and turn-circle capture by name: today the same
-// as "interval"), "interval" (the project defaults).
+// as "interval"), "interval-v4" (the default of issue 12's fourth round:
+// the cones from the circumscribed spheres of the boxes), "interval" (the
+// project defaults).
 std::vector<std::string> PresetNames();
 // The preset's configuration, or nullopt for an unknown name.
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name);
@@ -248,5 +265,6 @@ const char* ToString(TurnModel t);
 const char* ToString(PassingRule p);
 const char* ToString(BlockedChoice b);
 const char* ToString(EstimatorFrame f);
+const char* ToString(ConeUncertainty u);
 
 }  // namespace uavsim::core

@@ -123,6 +123,9 @@ struct MarginSetup {
   double t_min = 0.0;                                             // stationary point of f; +inf if f never rises
   double t_closest = 0.0;                                         // closest approach of s + u t
   double growth_limit = std::numeric_limits<double>::infinity();  // the growth a t stops here
+  bool box = false;                                               // ConeUncertainty::kBox: r0 = R alone
+  Eigen::Vector3d hs = Eigen::Vector3d::Zero();                   // rad [S] per axis (box)
+  Eigen::Vector3d hv = Eigen::Vector3d::Zero();                   // rad [v_b] per axis (box)
 };
 
 MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
@@ -133,6 +136,14 @@ MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_veloci
   m.s = o.position_m;
   m.r0 = o.safe_radius_m + o.position_radius_m;
   m.a = o.velocity_radius_mps;
+  if (o.box) {
+    m.box = true;
+    m.r0 = o.safe_radius_m;
+    m.hs = o.position_half_m;
+    m.hv = o.velocity_half_mps;
+    m.growth_limit = o.growth_limit_s;
+    return m;
+  }
   // f(t) = |s + u t| - (r0 + a t) is convex: its minimum over [0, T] is at
   // the stationary point, clamped. With x = t - t_c (t_c the closest
   // approach, d its distance): |u|^2 x / sqrt(|u|^2 x^2 + d^2) = a gives
@@ -151,8 +162,118 @@ MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_veloci
   return m;
 }
 
+// Ascending order of a few times (an insertion sort: std::sort on these
+// small arrays trips GCC's array-bounds warning).
+void SortFew(double* t, int n) {
+  for (int i = 1; i < n; ++i) {
+    const double v = t[i];
+    int j = i;
+    for (; j > 0 && t[j - 1] > v; --j) t[j] = t[j - 1];
+    t[j] = v;
+  }
+}
+
+// The box margin of MarginSetup `m` at time t: the signed distance from the
+// origin to the box B(t), minus R.
+double BoxMarginAt(const MarginSetup& m, double t) {
+  const double grown = std::min(t, m.growth_limit);
+  double out2 = 0.0, gmax = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const double g = std::fabs(m.s[i] + m.u[i] * t) - (m.hs[i] + m.hv[i] * grown);
+    if (g > 0.0) out2 += g * g;
+    gmax = std::max(gmax, g);
+  }
+  return (gmax > 0.0 ? std::sqrt(out2) : gmax) - m.r0;
+}
+
+// The minimum of BoxMarginAt over [0, T] (the header's kBox paragraph). The
+// primary breakpoints (0, T, the growth limit, the kinks of |m_i(t)|) cut
+// [0, T] into pieces on which every g_i is affine; by convexity the minimum
+// lies on a piece next to the least primary point, and on a piece it is at
+// an end, a zero or a crossing of the g_i (the inside part, max g_i, is
+// piecewise affine), or at the stationary point of |max(g, 0)| between zeros.
+// `stop`: a test of a value; once the least primary value passes it, that
+// value is returned (an upper bound of the minimum) and `stopped` set.
+template <class Stop>
+double BoxMarginOver(const MarginSetup& m, double T, const Stop& stop, bool& stopped) {
+  stopped = false;
+  double p[6];
+  int np = 0;
+  p[np++] = 0.0;
+  if (m.growth_limit > 0.0 && m.growth_limit < T) p[np++] = m.growth_limit;
+  for (int i = 0; i < 3; ++i) {
+    if (m.u[i] != 0.0) {
+      const double k = -m.s[i] / m.u[i];
+      if (k > 0.0 && k < T) p[np++] = k;
+    }
+  }
+  if (T > 0.0) p[np++] = T;
+  SortFew(p, np);
+  int best_k = 0;
+  double best = BoxMarginAt(m, p[0]);
+  for (int k = 1; k < np; ++k) {
+    const double v = BoxMarginAt(m, p[k]);
+    if (v < best) best = v, best_k = k;
+  }
+  if (stop(best)) {
+    stopped = true;
+    return best;
+  }
+  const auto piece = [&](double a, double b) {
+    if (!(b > a)) return;
+    // g_i = alpha_i + beta_i t on (a, b).
+    const double tm = 0.5 * (a + b);
+    double alpha[3], beta[3];
+    for (int i = 0; i < 3; ++i) {
+      const double sg = m.s[i] + m.u[i] * tm >= 0.0 ? 1.0 : -1.0;
+      alpha[i] = sg * m.s[i] - m.hs[i];
+      beta[i] = sg * m.u[i];
+      if (tm < m.growth_limit) {
+        beta[i] -= m.hv[i];
+      } else {
+        alpha[i] -= m.hv[i] * m.growth_limit;
+      }
+    }
+    const auto consider = [&](double t) {
+      if (t > a && t < b) best = std::min(best, BoxMarginAt(m, t));
+    };
+    double z[5];
+    int nz = 0;
+    z[nz++] = a;
+    for (int i = 0; i < 3; ++i) {
+      if (beta[i] != 0.0) {
+        const double t = -alpha[i] / beta[i];
+        if (t > a && t < b) z[nz++] = t, consider(t);
+      }
+      const int j = (i + 1) % 3;
+      if (beta[i] != beta[j]) consider((alpha[j] - alpha[i]) / (beta[i] - beta[j]));
+    }
+    z[nz++] = b;
+    SortFew(z, nz);
+    for (int k = 0; k + 1 < nz; ++k) {
+      const double zm = 0.5 * (z[k] + z[k + 1]);
+      double ab = 0.0, bb = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        if (alpha[i] + beta[i] * zm > 0.0) ab += alpha[i] * beta[i], bb += beta[i] * beta[i];
+      }
+      if (bb > 0.0) {
+        const double t = std::clamp(-ab / bb, z[k], z[k + 1]);
+        best = std::min(best, BoxMarginAt(m, t));
+      }
+    }
+  };
+  if (best_k > 0) piece(p[best_k - 1], p[best_k]);
+  if (best_k + 1 < np) piece(p[best_k], p[best_k + 1]);
+  return best;
+}
+
 double MarginOver(const MarginSetup& m, double horizon_s) {
   const double T = std::max(0.0, horizon_s);
+  if (m.box) {
+    bool stopped = false;
+    return BoxMarginOver(
+        m, T, [](double) { return false; }, stopped);
+  }
   if (!(m.growth_limit < T)) {
     const double t = std::clamp(m.t_min, 0.0, T);  // +inf gives T
     return (m.s + m.u * t).norm() - (m.r0 + m.a * t);
@@ -174,9 +295,11 @@ ConeObstacle AfterLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity
   if (o.growth_limit_s < std::numeric_limits<double>::infinity()) {
     const double grown = std::clamp(lag_s, 0.0, std::max(0.0, o.growth_limit_s));
     later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * grown;
+    later.position_half_m = o.position_half_m + o.velocity_half_mps * grown;
     later.growth_limit_s = o.growth_limit_s - grown;
   } else {
     later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag_s;
+    later.position_half_m = o.position_half_m + o.velocity_half_mps * lag_s;
   }
   return later;
 }
@@ -278,9 +401,69 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   // before the turn already `loses` (a test of it) that part alone: then
   // an upper bound of the margin, and `partial` says so.
   const std::vector<ConeObstacle>* margin_cones = &obstacles;  // what lag_margin measures against
-  const auto lag_margin = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s, const auto& loses, bool& partial) {
+  // ConeUncertainty::kBox: the same obstacles with the circumscribed
+  // spheres, whose margin (a closed form) is a lower bound of the box
+  // margin at every time, so also of its minimum.
+  bool any_box = false;
+  for (const ConeObstacle& o : obstacles) any_box = any_box || o.box;
+  std::vector<ConeObstacle> spheres;
+  std::vector<MarginSetup> before_sphere;
+  if (any_box) {
+    spheres = obstacles;
+    before_sphere.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      spheres[i].box = false;
+      before_sphere[i] = SetUpMargin(spheres[i], own_velocity_mps, own_velocity_mps);
+    }
+  }
+  // The lower bound of lag_margin from the spheres (kBox cones only).
+  const auto sphere_margin = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s) {
+    const ConeObstacle& o = spheres[i];
+    if (!(lag_s > 0.0)) return ConflictMargin(o, own_velocity_mps, v, horizon);
+    const double lag = std::min(lag_s, horizon);
+    const double m1 = MarginOver(before_sphere[i], lag);
+    if (lag >= horizon) return m1;
+    return std::min(m1, ConflictMargin(AfterLag(o, own_velocity_mps, lag), own_velocity_mps, v, horizon - lag));
+  };
+  // The slack that keeps the bound below the box margin through rounding.
+  constexpr double kBoundSlack = 1e-6;
+  // lag_margin(i, ...) where the caller takes the least of it and `floor`:
+  // a box obstacle whose sphere bound is at least floor cannot lower that
+  // least, so the bound is returned instead of the exact margin (the same
+  // least, bit for bit, for a fraction of the cost).
+  bool used_bound = false;  // lag_margin returned the bound
+  const auto lag_margin = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s, const auto& loses, bool& partial,
+                              double floor) {
     const ConeObstacle& o = (*margin_cones)[i];
     partial = false;
+    used_bound = false;
+    if (o.box && margin_cones == &obstacles && floor < kInf) {
+      const double bound = sphere_margin(i, v, lag_s);
+      if (bound >= floor + kBoundSlack) {
+        used_bound = true;
+        return bound;
+      }
+    }
+    if (o.box) {
+      // The exact box margin, but a part that already `loses` at its
+      // primary points is returned as it is: an upper bound, `partial`.
+      bool stopped = false;
+      if (!(lag_s > 0.0)) {
+        const double m = BoxMarginOver(SetUpMargin(o, own_velocity_mps, v), horizon, loses, stopped);
+        partial = stopped;
+        return m;
+      }
+      const double lag = std::min(lag_s, horizon);
+      const double m1 = BoxMarginOver(before[i], lag, loses, stopped);
+      if (lag >= horizon || loses(m1)) {
+        partial = stopped || lag < horizon;
+        return m1;
+      }
+      const ConeObstacle later = AfterLag(o, own_velocity_mps, lag);
+      const double m2 = BoxMarginOver(SetUpMargin(later, own_velocity_mps, v), horizon - lag, loses, stopped);
+      partial = stopped;
+      return std::min(m1, m2);
+    }
     if (!(lag_s > 0.0)) return ConflictMargin(o, own_velocity_mps, v, horizon);
     const double lag = std::min(lag_s, horizon);
     const double m1 = MarginOver(before[i], lag);
@@ -371,8 +554,11 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const bool dearer = e.cost >= best_cost;  // the convention's cost: it cannot win
     double m = kInf;
     bool blocked = false;
+    bool inexact = false;  // a bound stood in for a positive margin
     for (std::size_t j = 0; j < n; ++j) {
-      m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, blocks, partial));
+      // Floor 0: a box obstacle whose sphere bound is positive does not block.
+      m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, blocks, partial, 0.0));
+      inexact = inexact || used_bound;
       if (m <= 0.0) {
         std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
                     probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
@@ -380,6 +566,15 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
         e.complete = j + 1 == n && !partial;
         break;
       }
+    }
+    if (!blocked && !dearer && inexact) {
+      // Free: its exact least margin (the bounds only showed it positive).
+      const auto never = [](double) { return false; };
+      double exact = kInf;
+      for (std::size_t j = 0; j < n; ++j) {
+        exact = std::min(exact, lag_margin(j, e.velocity_mps, e.lag_s, never, partial, exact));
+      }
+      m = exact;
     }
     e.margin_bound_m = m;
     if (!blocked && !dearer) {
@@ -410,7 +605,10 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     // The margins without the velocity box's growth: scan 1's are no bounds
     // of these, so every candidate is evaluated afresh.
     ungrown = obstacles;
-    for (ConeObstacle& o : ungrown) o.velocity_radius_mps = 0.0;
+    for (ConeObstacle& o : ungrown) {
+      o.velocity_radius_mps = 0.0;
+      o.velocity_half_mps.setZero();
+    }
     margin_cones = &ungrown;
     for (std::size_t i = 0; i < n; ++i) before[i] = SetUpMargin(ungrown[i], own_velocity_mps, own_velocity_mps);
     for (Evaluated& e : cand) {
@@ -452,7 +650,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       const double cut = best_margin - kTie;
       const auto loses = [cut, pen](double v) { return v - pen < cut; };
       for (std::size_t j = 0; j < n; ++j) {
-        m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, loses, partial));
+        m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, loses, partial, m));
         if (loses(m)) {  // cannot win
           std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
                       probe.begin() + static_cast<std::ptrdiff_t>(j + 1));

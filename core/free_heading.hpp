@@ -55,6 +55,12 @@ struct ConeObstacle {
   // it the radius stays R + rho_S + rho_v growth_limit_s (+infinity: over the
   // whole horizon, an enclosure of every member of the boxes).
   double growth_limit_s = std::numeric_limits<double>::infinity();
+  // ConeUncertainty::kBox: the margin from the boxes' per-axis radii below,
+  // not from the circumscribed spheres' position_radius_m and
+  // velocity_radius_mps (which stay set: the sphere margin is a lower bound).
+  bool box = false;
+  Eigen::Vector3d position_half_m = Eigen::Vector3d::Zero();    // rad [S], per axis
+  Eigen::Vector3d velocity_half_mps = Eigen::Vector3d::Zero();  // rad [v_b], per axis
 };
 
 // One candidate: offsets from the preferred direction, in preference order.
@@ -86,6 +92,18 @@ double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& ow
 // t in [0, horizon] of |S_mid + (v_b - v_eff) t| - (R + rho_S + rho_v
 // min(t, growth_limit_s)). Free if > 0. Closed form (the function is convex
 // in t on each side of the growth limit).
+// With o.box (ConeUncertainty::kBox): the minimum over t of d(t) - R, d(t)
+// the signed distance from the agent (the origin) to the box B(t) = {s + u t
+// : s in [S], u in [v_b] - v_eff}, midpoint m(t) = S_mid + u_mid t and
+// per-axis radii h(t) = rad [S] + rad [v_b] min(t, growth_limit_s). With
+// g_i(t) = |m_i(t)| - h_i(t): d = |max(g, 0)| if some g_i > 0 (outside), else
+// max_i g_i (inside, minus the depth). d is the signed distance of g from the
+// negative orthant, convex and non-decreasing in g, and each g_i is convex in
+// t, so d(t) is convex: its minimum is found exactly among the kinks of the
+// g_i, their zeros and crossings and the stationary points of |max(g, 0)|.
+// So a candidate is free exactly when no member of the boxes comes within R,
+// and the margin is never below the sphere form's (the box lies in its
+// circumscribed sphere).
 double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                       const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
 // The same with the turn lag of FirstConflictTimeWithLag.

@@ -83,6 +83,7 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Choice("blocked_choice", &S::blocked_choice,
              {core::BlockedChoice::kLeastIntrusion, core::BlockedChoice::kMidpointClearance}),
       Real("cone_growth_limit_s", &S::cone_growth_limit_s, Range::kNonNegative),  // 0 = none
+      Choice("cone_uncertainty", &S::cone_uncertainty, {core::ConeUncertainty::kSphere, core::ConeUncertainty::kBox}),
       Real("orca_horizon_s", &S::orca_horizon_s, Range::kPositive),
   };
   return keys;

@@ -10,8 +10,9 @@ UAVSIM="$BUILD/cli/uavsim"
 RUNS=${RUNS:-100}
 # Every scenario with every mode, the same seeds: no avoidance, the point
 # geometry, ORCA, the paper's literal choices, the defaults before issue 12
-# (interval-greedy) and the project defaults (interval).
-MODES=off,point,orca,interval-paper,interval-greedy,interval
+# (interval-greedy), the default of issue 12's fourth round (interval-v4) and
+# the project defaults (interval).
+MODES=off,point,orca,interval-paper,interval-greedy,interval-v4,interval
 DENSE="ring_16 ring_32 sphere_16 crowd_24"
 PYTHON=${PYTHON:-python3}
 tmp=$(mktemp -d)
@@ -55,8 +56,10 @@ geometry on the noisy measurements' midpoints; `orca` 3-D ORCA (van den
 Berg et al., ISRR 2011) on the same midpoints and the same constant-speed,
 rate-limited dynamics; `interval-paper` the paper's literal choices;
 `interval-greedy` the defaults before issue 12 (greedy intersection, the
-paper's PD way-point guidance); `interval` the project's defaults (README,
-"Algorithm choices").
+paper's PD way-point guidance); `interval-v4` the default of issue 12's
+fourth round (the free-heading cones grown by the spheres around the
+uncertainty boxes); `interval` the project's defaults (README, "Algorithm
+choices").
 
 ## The paper's Table V (MATLAB)
 

@@ -1,9 +1,10 @@
 # Expectations of `uavsim run --in-process config/scenarios/s1_intersection.yaml
 # --seed 1 --record FILE.db`, checked with `uavsim check FILE.db THIS_FILE`.
-# Seed 1 gives: no collision, A1-A2 minimum clearance 49.08 m at t = 25.00 s,
-# A2 at its way-point at 34.00 s and A1 at 52.75 s (it misses the way-point
-# on the first pass and the turn-circle capture brings it back; all_arrived,
-# 211 steps),
+# Seed 1 gives: no collision, A1-A2 minimum clearance 25.67 m at t = 14.37 s,
+# A1 and A2 at their way-points at 27.75 s (all_arrived, 111 steps; with the
+# cones from the circumscribed spheres, before issue 12's fifth round, A1
+# missed its way-point on the first pass and the turn-circle capture brought
+# it back at 52.75 s),
 # under 100 us for the slowest agent step. The thresholds keep a margin below
 # that; the state hash pins the run bit for bit (it changes with any change
 # of the core's arithmetic: then re-run, look, and update it here).
@@ -12,7 +13,7 @@ min_clearance_m:
   A1-A2: 10.0
 waypoints_reached_by_s: 55
 end_reason: all_arrived
-state_hash: "8d33dce2997771bd"
+state_hash: "8ca6351c5c686f4a"
 # An agent step takes 5-70 us here, but it is measured in wall time: a
 # process preempted during its step counts the wait, and with ctest's jobs
 # in parallel a few steps reach 2 ms. (The distributed record check of S2

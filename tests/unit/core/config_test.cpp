@@ -9,7 +9,7 @@ namespace {
 
 TEST(Presets, NamesAndUnknown) {
   EXPECT_EQ(PresetNames(), (std::vector<std::string>{"off", "point", "orca", "interval-paper", "interval-greedy",
-                                                     "interval-free-heading", "interval"}));
+                                                     "interval-free-heading", "interval-v4", "interval"}));
   for (const std::string& n : PresetNames()) EXPECT_TRUE(PresetConfig(n).has_value()) << n;
   EXPECT_FALSE(PresetConfig("Interval").has_value());
   EXPECT_FALSE(PresetConfig("").has_value());
@@ -35,6 +35,27 @@ TEST(Presets, FourthRoundOptionsAreOffInEveryPreset) {
     EXPECT_EQ(p.estimator.frame, EstimatorFrame::kRelative) << n;
     EXPECT_EQ(p.avoidance.cone_growth_limit_s, 0.0) << n;
   }
+}
+
+TEST(Presets, IntervalV4IsTheDefaultWithTheCircumscribedSpheres) {
+  // Issue 12's fifth round made the cones from the boxes the default; the
+  // fourth round's default stays reachable as "interval-v4", and the
+  // greedy presets (which build no cones) name the sphere form.
+  const AlgorithmConfig d = *PresetConfig("interval");
+  AlgorithmConfig v4 = *PresetConfig("interval-v4");
+  EXPECT_EQ(d.avoidance.cone_uncertainty, ConeUncertainty::kBox);
+  EXPECT_EQ(v4.avoidance.cone_uncertainty, ConeUncertainty::kSphere);
+  EXPECT_EQ(PresetConfig("interval-greedy")->avoidance.cone_uncertainty, ConeUncertainty::kSphere);
+  EXPECT_EQ(PresetConfig("interval-paper")->avoidance.cone_uncertainty, ConeUncertainty::kSphere);
+  v4.avoidance.cone_uncertainty = ConeUncertainty::kBox;
+  EXPECT_EQ(v4.avoidance.resolution, d.avoidance.resolution);
+  EXPECT_EQ(v4.control.kp, d.control.kp);
+  EXPECT_EQ(v4.control.capture, d.control.capture);
+  EXPECT_EQ(v4.estimator.window_samples, d.estimator.window_samples);
+  EXPECT_EQ(v4.estimator.rel_accel_bound_mps2, d.estimator.rel_accel_bound_mps2);
+  EXPECT_EQ(v4.avoidance.cone_horizon_s, d.avoidance.cone_horizon_s);
+  EXPECT_STREQ(ToString(ConeUncertainty::kSphere), "sphere");
+  EXPECT_STREQ(ToString(ConeUncertainty::kBox), "box");
 }
 
 TEST(Presets, OffAndPointChangeOnlyTheMode) {

@@ -2,19 +2,18 @@
 // (seeds 1..100, Table II noise) with the default preset: at most 1 collided
 // run and at least 99.5 % of way-points. Two threads, one run per task.
 //
-// Measured on these seeds with the default (free-heading resolution,
-// turn-circle capture, estimator window 4 and 4 m/s^2, Kp 0.6): 2/100
-// collided runs, 1600/1600 way-points (the defaults before issue 12, interval-greedy:
-// 8/100 and 1466/1600). So the way-point target is met and asserted, the
-// collision target is not: Ring16MeetsTheCollisionTarget stays DISABLED
-// (run it with --gtest_also_run_disabled_tests) and
-// Ring16DefaultPresetHoldsItsMeasuredResult guards the measured 2/100
-// against regressions. The passing convention and the blocked choice of
-// core/free_heading.hpp (options, off) met the target on these seeds in five
-// settings (0-1/100), by chance: each collided more often than the default
-// on seeds 1..300 (5-8/300 against 3/300; docs/RESULTS.md). Nor did the
-// estimator's intersected windows, its own-motion-removed frame or the cones'
-// growth limit (options, off) collide less over issue 12's evaluation set.
+// Measured on these seeds with the default (free-heading resolution with the
+// cones from the boxes [S] and [v_b], turn-circle capture, estimator window 4
+// and 4 m/s^2, Kp 0.6): 1/100 collided runs, 1600/1600 way-points, so both
+// targets are asserted. Before issue 12's fifth round (the cones from the
+// boxes' circumscribed spheres, now "interval-v4") 2/100; the defaults before
+// issue 12 (interval-greedy) 8/100 and 1466/1600. One run in 100 is the
+// target's edge: on seeds 101..300 the default collides in 2 runs (interval-v4
+// 1), so the collision target holds on these seeds, not on every 100 seeds
+// (docs/RESULTS.md). The passing convention and the blocked choice of
+// core/free_heading.hpp, the estimator's intersected windows, its
+// own-motion-removed frame and the cones' growth limit (options, off) did not
+// collide less over issue 12's evaluation set.
 #include <atomic>
 #include <string>
 #include <thread>
@@ -41,6 +40,7 @@ Tally RunRing16() {
   EXPECT_EQ(s.algorithm.avoidance.resolution, def.avoidance.resolution);
   EXPECT_EQ(s.algorithm.control.capture, def.control.capture);
   EXPECT_EQ(s.algorithm.estimator.window_samples, def.estimator.window_samples);
+  EXPECT_EQ(s.algorithm.avoidance.cone_uncertainty, def.avoidance.cone_uncertainty);
   constexpr int kRuns = 100;
   std::vector<Outcome> outcomes(kRuns);
   std::atomic<int> next{0};
@@ -62,17 +62,11 @@ Tally RunRing16() {
   return t;
 }
 
-TEST(DenseMonteCarlo, Ring16DefaultPresetHoldsItsMeasuredResult) {
+TEST(DenseMonteCarlo, Ring16MeetsTheCollisionTarget) {
   const Tally t = RunRing16();
   ASSERT_EQ(t.total, 1600u);
   EXPECT_GE(static_cast<double>(t.reached), 0.995 * t.total) << t.reached << "/" << t.total << " way-points";
-  EXPECT_LE(t.collided, 2) << t.collided << " collided runs of 100 (measured: 2)";
-}
-
-TEST(DenseMonteCarlo, DISABLED_Ring16MeetsTheCollisionTarget) {
-  const Tally t = RunRing16();
-  ASSERT_EQ(t.total, 1600u);
-  EXPECT_LE(t.collided, 1) << t.collided << " collided runs of 100";
+  EXPECT_LE(t.collided, 1) << t.collided << " collided runs of 100 (measured: 1)";
 }
 
 }  // namespace

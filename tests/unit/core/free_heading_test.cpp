@@ -1,6 +1,7 @@
 // Free-heading resolution (core/free_heading.hpp): the conflict-cone test,
 // overlapping cones, a fully blocked heading set, a head-on inside a ring,
 // the interval inflation and the reciprocal share.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -256,6 +257,124 @@ TEST(ConflictMargin, GrowthLimitStopsTheVelocityBoxGrowthThere) {
   }
 }
 
+// The signed distance from the origin to the box with midpoint m and
+// per-axis radii h, by its definition (nearest point outside, nearest face
+// inside): independent of the closed form in core/free_heading.cpp.
+double BoxSignedDistance(const Eigen::Vector3d& m, const Eigen::Vector3d& h) {
+  Eigen::Vector3d nearest;
+  bool inside = true;
+  double depth = kInf;
+  for (int i = 0; i < 3; ++i) {
+    nearest[i] = std::clamp(0.0, m[i] - h[i], m[i] + h[i]);
+    if (nearest[i] != 0.0) inside = false;
+    depth = std::min(depth, std::min(0.0 - (m[i] - h[i]), (m[i] + h[i]) - 0.0));
+  }
+  return inside ? -depth : nearest.norm();
+}
+
+TEST(ConflictMargin, BoxFormIsTheExactMinimumOverTheBoxesAndNeverBelowTheSphereForm) {
+  // ConeUncertainty::kBox: the margin is min over t of the signed distance
+  // from the origin to the box {s + u t} minus R. Against brute force on
+  // random obstacles (with and without a turn lag and a growth limit): it is
+  // at most every sampled member's distance minus R (sound: sampled points
+  // of [S] and [v_b], the corners included, and times), equal to the
+  // minimum over a fine time grid of the box's signed distance (exact, to
+  // the grid's resolution), and at least the circumscribed spheres' margin.
+  std::uint64_t state = 777;
+  const auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int inside = 0, free = 0, blocked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    ConeObstacle o = Obstacle({uniform(-120, 120), uniform(-120, 120), uniform(-15, 15)},
+                              18.0 * FlightDirection(uniform(-0.3, 0.3), uniform(-kPi, kPi)), uniform(5.0, 8.0));
+    if (trial % 10 == 0) o.position_m = Eigen::Vector3d(uniform(-6, 6), uniform(-6, 6), uniform(-3, 3));
+    o.box = true;
+    o.position_half_m = Eigen::Vector3d(uniform(0.1, 1.5), uniform(0.1, 1.5), uniform(0.1, 1.5));
+    o.velocity_half_mps = Eigen::Vector3d(uniform(0.0, 5.0), uniform(0.0, 5.0), uniform(0.0, 5.0));
+    if (trial % 7 == 3) o.velocity_half_mps.y() = 0.0;
+    o.position_radius_m = o.position_half_m.norm();
+    o.velocity_radius_mps = o.velocity_half_mps.norm();
+    if (trial % 3 == 2) o.share = uniform(0.3, 0.7);
+    const double limit = trial % 4 == 1 ? uniform(0.5, 8.0) : kInf;
+    o.growth_limit_s = limit;
+    const double lag = trial % 2 ? uniform(0.2, 2.0) : 0.0;
+    const Eigen::Vector3d own = kEast;
+    const Eigen::Vector3d cand = 18.0 * FlightDirection(uniform(-0.4, 0.4), uniform(-kPi, kPi));
+    const double horizon = 10.0;
+    const double m = ConflictMarginWithLag(o, own, cand, lag, horizon);
+    // The relative velocity of the midpoints before and after the lag (the
+    // Eq. 10 share and the vertical rule as in EffectiveVelocity).
+    const double share = o.share;
+    Eigen::Vector3d v_eff = own + (cand - own) / share;
+    if ((cand - own).z() * o.position_m.z() >= 0.0) v_eff.z() = cand.z();
+    const Eigen::Vector3d u1 = o.velocity_mps - own, u2 = o.velocity_mps - v_eff;
+    const double L = std::min(lag, horizon);
+    const auto mid_at = [&](double t) { return o.position_m + u1 * std::min(t, L) + u2 * std::max(0.0, t - L); };
+    const auto half_at = [&](double t) {
+      return Eigen::Vector3d(o.position_half_m + o.velocity_half_mps * std::min(t, limit));
+    };
+    // Exact to the grid: the box's signed distance on 20001 times, then on a
+    // grid 40000 times finer about its least value.
+    const auto at = [&](double t) { return BoxSignedDistance(mid_at(t), half_at(t)) - o.safe_radius_m; };
+    double grid_min = kInf, grid_t = 0.0;
+    for (int k = 0; k <= 20000; ++k) {
+      const double t = horizon * k / 20000.0;
+      if (at(t) < grid_min) grid_min = at(t), grid_t = t;
+    }
+    // Refined around the grid's minimum (convex on each side of the lag).
+    for (int k = -20000; k <= 20000; ++k) {
+      const double t = std::clamp(grid_t + 1e-3 * k / 20000.0, 0.0, horizon);
+      grid_min = std::min(grid_min, at(t));
+    }
+    EXPECT_LE(m, grid_min + 1e-9) << "trial " << trial;
+    EXPECT_NEAR(m, grid_min, 1e-5) << "trial " << trial;
+    // Sound: members of the boxes (corners and random points; one velocity
+    // member held over the whole horizon) never come closer than m + R.
+    for (int k = 0; k < 64; ++k) {
+      Eigen::Vector3d ds, dv;
+      for (int i = 0; i < 3; ++i) {
+        ds[i] = k < 8 ? ((k >> i) & 1 ? 1.0 : -1.0) : uniform(-1.0, 1.0);
+        dv[i] = k < 8 ? ((k >> ((i + 1) % 3)) & 1 ? 1.0 : -1.0) : uniform(-1.0, 1.0);
+      }
+      for (int j = 0; j <= 200; ++j) {
+        const double t = horizon * j / 200.0;
+        const Eigen::Vector3d q =
+            mid_at(t) + o.position_half_m.cwiseProduct(ds) + o.velocity_half_mps.cwiseProduct(dv) * std::min(t, limit);
+        EXPECT_LE(m, q.norm() - o.safe_radius_m + 1e-9) << "trial " << trial;
+      }
+    }
+    // Never more conservative than the circumscribed spheres.
+    ConeObstacle sphere = o;
+    sphere.box = false;
+    EXPECT_GE(m, ConflictMarginWithLag(sphere, own, cand, lag, horizon) - 1e-9) << "trial " << trial;
+    (m < -o.safe_radius_m ? inside : m > 0.0 ? free : blocked)++;
+  }
+  // Inside the box, free and blocked cases all occur.
+  EXPECT_GT(inside, 5);
+  EXPECT_GT(free, 20);
+  EXPECT_GT(blocked, 20);
+}
+
+TEST(ConflictMargin, BoxFormIgnoresUncertaintyThatDoesNotChangeTheMissDistance) {
+  // A pass 9 m abeam with the velocity box wide along the line of sight
+  // only (3 m/s): every member of the boxes passes 9 m - 0.5 m abeam, so the
+  // box form leaves it free (margin 9 - 0.5 - 7.5 = 1 m), while the
+  // circumscribed sphere grows by 3 m/s over the 2.8 s to the pass and blocks.
+  ConeObstacle o = Obstacle({100, 9, 0}, {-18, 0, 0});
+  o.position_half_m = Eigen::Vector3d(0.5, 0.5, 0.5);
+  o.velocity_half_mps = Eigen::Vector3d(3.0, 0.0, 0.0);
+  o.position_radius_m = o.position_half_m.norm();
+  o.velocity_radius_mps = 3.0;
+  EXPECT_LT(ConflictMargin(o, kEast, kEast, 10.0), 0.0);
+  o.box = true;
+  EXPECT_NEAR(ConflictMargin(o, kEast, kEast, 10.0), 1.0, 1e-12);
+  // The same width across the line of sight moves the pass: blocked again.
+  o.velocity_half_mps = Eigen::Vector3d(0.0, 3.0, 0.0);
+  EXPECT_LT(ConflictMargin(o, kEast, kEast, 10.0), 0.0);
+}
+
 TEST(ConflictMargin, VerticalChangeIsSharedOnlyAwayFromTheObstacle) {
   // A co-altitude head-on pair with the obstacle 1 m above: a descent (away
   // from it) counts twice under a 0.5 share, a climb (toward it) once, so
@@ -488,7 +607,10 @@ FreeHeadingResult ReferenceChoice(const std::vector<ConeObstacle>& obs, const st
     return false;
   };
   std::vector<ConeObstacle> ungrown = obs;
-  for (ConeObstacle& o : ungrown) o.velocity_radius_mps = 0.0;
+  for (ConeObstacle& o : ungrown) {
+    o.velocity_radius_mps = 0.0;
+    o.velocity_half_mps.setZero();
+  }
   struct Cand {
     double yaw, el, cost, m;
     bool breaks;
@@ -544,7 +666,7 @@ TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
     return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
   };
   int free = 0, avoiding = 0, blocked = 0;
-  for (int trial = 0; trial < 600; ++trial) {
+  for (int trial = 0; trial < 750; ++trial) {
     AvoidanceConfig c;
     if (trial % 3 == 1) c.turn_model = TurnModel::kInstant;
     if (trial % 5 == 2) c.responsibility = Responsibility::kFull;
@@ -561,6 +683,8 @@ TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
     }
     // From trial 450 on, some with a limit on the velocity box's growth.
     const double growth_limit = trial >= 450 && trial % 3 != 0 ? 0.5 * (trial % 13) : kInf;
+    // From trial 600 on, the cones from the boxes (ConeUncertainty::kBox).
+    const bool box = trial >= 600;
     const auto g = MakeCandidateGrid(c);
     const int n = 1 + trial % 40;
     const double spread = trial % 2 ? 60.0 : 200.0;
@@ -571,6 +695,13 @@ TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
       o.position_radius_m = uniform(0.5, 2.5);
       o.velocity_radius_mps = uniform(0.0, 8.0);
       o.growth_limit_s = growth_limit;
+      if (box) {
+        o.box = true;
+        o.position_half_m = Eigen::Vector3d(uniform(0.2, 1.5), uniform(0.2, 1.5), uniform(0.2, 1.5));
+        o.velocity_half_mps = Eigen::Vector3d(uniform(0.0, 4.5), uniform(0.0, 4.5), uniform(0.0, 4.5));
+        o.position_radius_m = o.position_half_m.norm();
+        o.velocity_radius_mps = o.velocity_half_mps.norm();
+      }
       if (c.responsibility == Responsibility::kReciprocal) o.share = uniform(0.3, 0.7);
       obs.push_back(o);
     }

@@ -54,7 +54,7 @@ constexpr std::size_t MemberCount() {
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
 static_assert(MemberCount<core::EstimatorConfig>() == 5, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 27, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 28, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 static_assert(MemberCount<core::ProcessNoiseConfig>() == 2, "compare the new ProcessNoiseConfig member below");
@@ -99,6 +99,7 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.passing_rule_margin_m, b.avoidance.passing_rule_margin_m);
   EXPECT_EQ(a.avoidance.blocked_choice, b.avoidance.blocked_choice);
   EXPECT_EQ(a.avoidance.cone_growth_limit_s, b.avoidance.cone_growth_limit_s);
+  EXPECT_EQ(a.avoidance.cone_uncertainty, b.avoidance.cone_uncertainty);
   EXPECT_EQ(a.avoidance.orca_horizon_s, b.avoidance.orca_horizon_s);
   EXPECT_EQ(a.control.kp, b.control.kp);
   EXPECT_EQ(a.control.kd, b.control.kd);
@@ -235,6 +236,7 @@ Scenario Awkward() {
   a.avoidance.head_on_fraction = 0.0;
   a.avoidance.tau_horizon_s = 1e-3;
   a.avoidance.cone_growth_limit_s = 2.5;
+  a.avoidance.cone_uncertainty = core::ConeUncertainty::kSphere;
   a.avoidance.miss_form = core::MissForm::kCrossProduct;
   a.avoidance.negative_tau = core::NegativeTau::kClip;
   a.avoidance.unusable_set = core::UnusableSet::kDiscard;
@@ -348,6 +350,7 @@ TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
                           "max_window_samples:",
                           "frame:",
                           "cone_growth_limit_s:",
+                          "cone_uncertainty:",
                           "trigger:",
                           "safety_factor:",
                           "intersection_space:",
@@ -485,7 +488,7 @@ std::vector<BadCase> BadCases() {
       {"HugeSeed", Header("seed: 18446744073709551616\n"), "t.yaml:2:1: seed: "},
       {"UnknownPreset", Header("algorithm:\n  preset: fancy\n"),
        "t.yaml:3:3: algorithm.preset: unknown preset, expected one of: off, point, orca, "
-       "interval-paper, interval-greedy, interval-free-heading, interval (got fancy)"},
+       "interval-paper, interval-greedy, interval-free-heading, interval-v4, interval (got fancy)"},
       {"AlgorithmNotMapping", Header("algorithm: interval\n"), "t.yaml:2:1: algorithm: must be a mapping"},
       {"NullName", "name:\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must be a string (got null)"},
       {"EmptyName", "name: ''\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must not be empty"},
