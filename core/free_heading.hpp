@@ -4,11 +4,14 @@
 // Each obstacle's interval data become a conflict cone in the agent's
 // velocity space: the constant-speed flight directions whose straight-line
 // prediction loses separation with the obstacle within the cone horizon.
-// The boxes' uncertainty is kept as a growing safe radius,
+// The boxes' uncertainty is kept either as the boxes themselves (the
+// default, ConeUncertainty::kBox: a conflict iff the box of relative
+// positions at t comes within R_safe, see ConflictMargin) or as the spheres
+// around them, a growing safe radius (ConeUncertainty::kSphere),
 //   |S_mid + (v_b,mid - v_eff) t| < R_safe + rho_S + rho_v t,
 // with rho_S and rho_v the radii of the boxes [S] and [v_b] (plus the own
-// velocity box where responsibility is reciprocal), so every member of the
-// boxes is covered. With reciprocal responsibility the agent takes its Eq. 10
+// velocity box where responsibility is reciprocal); in both, every member
+// of the boxes is covered. With reciprocal responsibility the agent takes its Eq. 10
 // share of the change: v_eff = v_a + (v - v_a) / share.
 //
 // Each candidate direction gets a margin: the least, over the obstacles and
@@ -80,7 +83,7 @@ std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config);
 // The first time in [0, horizon] at which `candidate_velocity_mps` loses
 // separation with `o` (0 if already inside and not separating); +infinity if
 // it does not within the horizon. The growth over the whole horizon (it
-// ignores growth_limit_s).
+// ignores growth_limit_s), and the sphere form always (it ignores box).
 double FirstConflictTime(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                          const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
 // The same with a turn lag (TurnModel::kAccelLimited): the agent keeps
