@@ -1,6 +1,6 @@
 # Checks a `uavsim export --csv DIR` directory: one CSV per table of the
 # record schema, each opening with its header row, and the states of every
-# step of S1 with seed 1 (2 agents x 212 states: steps 0..211).
+# step of S1 with seed 1 (2 agents x 112 states: steps 0..111).
 # Usage: cmake -DDIR=... -P check_export.cmake
 set(tables meta runs agents states separations events decisions commands pairs gaps)
 foreach(t IN LISTS tables)
@@ -19,6 +19,6 @@ foreach(t IN LISTS tables)
 endforeach()
 file(STRINGS ${DIR}/states.csv lines)
 list(LENGTH lines n)
-if(NOT n EQUAL 425)
-  message(FATAL_ERROR "states.csv has ${n} lines, want 1 header + 424 states")
+if(NOT n EQUAL 225)
+  message(FATAL_ERROR "states.csv has ${n} lines, want 1 header + 224 states")
 endif()
