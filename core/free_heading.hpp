@@ -4,11 +4,14 @@
 // Each obstacle's interval data become a conflict cone in the agent's
 // velocity space: the constant-speed flight directions whose straight-line
 // prediction loses separation with the obstacle within the cone horizon.
-// The boxes' uncertainty is kept as a growing safe radius,
+// The boxes' uncertainty is kept either as the boxes themselves (the
+// default, ConeUncertainty::kBox: a conflict iff the box of relative
+// positions at t comes within R_safe, see ConflictMargin) or as the spheres
+// around them, a growing safe radius (ConeUncertainty::kSphere),
 //   |S_mid + (v_b,mid - v_eff) t| < R_safe + rho_S + rho_v t,
 // with rho_S and rho_v the radii of the boxes [S] and [v_b] (plus the own
-// velocity box where responsibility is reciprocal), so every member of the
-// boxes is covered. With reciprocal responsibility the agent takes its Eq. 10
+// velocity box where responsibility is reciprocal); in both, every member
+// of the boxes is covered. With reciprocal responsibility the agent takes its Eq. 10
 // share of the change: v_eff = v_a + (v - v_a) / share.
 //
 // Each candidate direction gets a margin: the least, over the obstacles and
@@ -55,6 +58,12 @@ struct ConeObstacle {
   // it the radius stays R + rho_S + rho_v growth_limit_s (+infinity: over the
   // whole horizon, an enclosure of every member of the boxes).
   double growth_limit_s = std::numeric_limits<double>::infinity();
+  // ConeUncertainty::kBox: the margin from the boxes' per-axis radii below,
+  // not from the circumscribed spheres' position_radius_m and
+  // velocity_radius_mps (which stay set: the sphere margin is a lower bound).
+  bool box = false;
+  Eigen::Vector3d position_half_m = Eigen::Vector3d::Zero();    // rad [S], per axis
+  Eigen::Vector3d velocity_half_mps = Eigen::Vector3d::Zero();  // rad [v_b], per axis
 };
 
 // One candidate: offsets from the preferred direction, in preference order.
@@ -74,7 +83,7 @@ std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config);
 // The first time in [0, horizon] at which `candidate_velocity_mps` loses
 // separation with `o` (0 if already inside and not separating); +infinity if
 // it does not within the horizon. The growth over the whole horizon (it
-// ignores growth_limit_s).
+// ignores growth_limit_s), and the sphere form always (it ignores box).
 double FirstConflictTime(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                          const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
 // The same with a turn lag (TurnModel::kAccelLimited): the agent keeps
@@ -86,6 +95,18 @@ double FirstConflictTimeWithLag(const ConeObstacle& o, const Eigen::Vector3d& ow
 // t in [0, horizon] of |S_mid + (v_b - v_eff) t| - (R + rho_S + rho_v
 // min(t, growth_limit_s)). Free if > 0. Closed form (the function is convex
 // in t on each side of the growth limit).
+// With o.box (ConeUncertainty::kBox): the minimum over t of d(t) - R, d(t)
+// the signed distance from the agent (the origin) to the box B(t) = {s + u t
+// : s in [S], u in [v_b] - v_eff}, midpoint m(t) = S_mid + u_mid t and
+// per-axis radii h(t) = rad [S] + rad [v_b] min(t, growth_limit_s). With
+// g_i(t) = |m_i(t)| - h_i(t): d = |max(g, 0)| if some g_i > 0 (outside), else
+// max_i g_i (inside, minus the depth). d is the signed distance of g from the
+// negative orthant, convex and non-decreasing in g, and each g_i is convex in
+// t, so d(t) is convex: its minimum is found exactly among the kinks of the
+// g_i, their zeros and crossings and the stationary points of |max(g, 0)|.
+// So a candidate is free exactly when no member of the boxes comes within R,
+// and the margin is never below the sphere form's (the box lies in its
+// circumscribed sphere).
 double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
                       const Eigen::Vector3d& candidate_velocity_mps, double horizon_s);
 // The same with the turn lag of FirstConflictTimeWithLag.
