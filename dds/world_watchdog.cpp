@@ -5,11 +5,16 @@
 namespace uavsim::dds {
 
 namespace {
+// Twice the world's own rule (10 x its slowest recent step, at most 60 s,
+// over the same intervals): while the world waits that long for a dead
+// agent's state it sends no tick, and a watchdog with the same rule raced it
+// (swarm_dds_kill_under_load: 19 of 64 agents left when the world stayed
+// silent for its 3.48 s deadline).
 core::LossDeadlineConfig TickDeadline(double world_timeout_s) {
   core::LossDeadlineConfig c;
   c.floor_s = world_timeout_s;
-  c.factor = 10.0;
-  c.ceiling_s = std::max(60.0, world_timeout_s);
+  c.factor = 20.0;
+  c.ceiling_s = std::max(120.0, world_timeout_s);
   c.window_steps = 64;
   return c;
 }

@@ -6,9 +6,10 @@
 //  - in a run, no valid tick for the adaptive deadline (start_timeout_s
 //    before the run's first tick: the world's start phase) means the world
 //    is lost. The deadline is core::LossDeadline over the intervals between
-//    the run's ticks: world_timeout_s while ticks come fast, 10 x the
+//    the run's ticks: world_timeout_s while ticks come fast, 20 x the
 //    longest of the last 64 intervals on a slow (loaded, large) run, at most
-//    60 s; a slow machine is not a dead world;
+//    120 s; a slow machine is not a dead world, and the world's own wait for
+//    a dead agent (10 x its slowest step, at most 60 s) ends first;
 //  - once the pinned world's tick writer was seen matched and alive, its
 //    liveliness lapsed for longer than start_timeout_s means the world left.
 //    A shorter lapse does not: on a loaded machine the world's 1 s

@@ -63,11 +63,13 @@ TEST(WorldWatchdog, ASlowRunStretchesTheDeadlineAFastOneKeepsTheTimeout) {
   EXPECT_DOUBLE_EQ(w.limit_s(), 3.0);
   EXPECT_EQ(w.Check(t + milliseconds(3100), true, 1), Verdict::kSilent);
   w.Ticked(t += milliseconds(1200));  // a loaded machine: 1.2 s between two ticks
-  EXPECT_DOUBLE_EQ(w.limit_s(), 12.0);
-  EXPECT_EQ(w.Check(t + milliseconds(11000), true, 1), Verdict::kFine) << "slow, not dead";
-  EXPECT_EQ(w.Check(t + milliseconds(12100), true, 1), Verdict::kSilent);
+  // Twice the world's 10 x: the world itself may wait 12 s for a dead agent.
+  EXPECT_DOUBLE_EQ(w.limit_s(), 24.0);
+  EXPECT_EQ(w.Check(t + milliseconds(12100), true, 1), Verdict::kFine) << "the world's own loss deadline, not dead";
+  EXPECT_EQ(w.Check(t + milliseconds(23000), true, 1), Verdict::kFine) << "slow, not dead";
+  EXPECT_EQ(w.Check(t + milliseconds(24100), true, 1), Verdict::kSilent);
   w.Ticked(t += seconds(30));
-  EXPECT_DOUBLE_EQ(w.limit_s(), 60.0) << "bounded";
+  EXPECT_DOUBLE_EQ(w.limit_s(), 120.0) << "bounded (twice the world's 60 s)";
   w.RunEnded();
   w.RunStarted(t);
   w.Ticked(t += milliseconds(2));
