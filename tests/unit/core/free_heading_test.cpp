@@ -10,6 +10,7 @@
 
 #include "core/dynamics.hpp"
 #include "core/free_heading.hpp"
+#include "core/rng.hpp"
 
 namespace uavsim::core {
 namespace {
@@ -280,11 +281,8 @@ TEST(ConflictMargin, BoxFormIsTheExactMinimumOverTheBoxesAndNeverBelowTheSphereF
   // of [S] and [v_b], the corners included, and times), equal to the
   // minimum over a fine time grid of the box's signed distance (exact, to
   // the grid's resolution), and at least the circumscribed spheres' margin.
-  std::uint64_t state = 777;
-  const auto uniform = [&](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Rng rng(777);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * rng.Uniform(); };
   int inside = 0, free = 0, blocked = 0;
   for (int trial = 0; trial < 300; ++trial) {
     ConeObstacle o = Obstacle({uniform(-120, 120), uniform(-120, 120), uniform(-15, 15)},
@@ -660,11 +658,8 @@ TEST(ChooseFreeHeading, OptimisedScansGiveThePlainScansCommandBitForBit) {
   // Random swarms around the agent (1 to 40 obstacles, some inside their
   // safe spheres), both turn models, both responsibilities, a climbing way-point:
   // free, avoiding and fully blocked cases all occur.
-  std::uint64_t state = 12345;
-  const auto uniform = [&](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Rng rng(12345);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * rng.Uniform(); };
   int free = 0, avoiding = 0, blocked = 0;
   for (int trial = 0; trial < 750; ++trial) {
     AvoidanceConfig c;
