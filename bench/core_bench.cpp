@@ -1,7 +1,9 @@
 // Google Benchmark of the core: one agent step (sense + estimate + avoid +
 // control + integrate) with 1, 2, 5, 10 and 50 obstacles in sensor range,
-// with the default preset and with "interval-greedy" (the default before
-// issue 12) side by side, and one whole S3 run in-process.
+// with the default preset, "interval-v4" (the default before the box cones:
+// the cones from the boxes' circumscribed spheres) and "interval-greedy"
+// (the default before issue 12) side by side, and one whole S3 run
+// in-process.
 //   build/bench/core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <cmath>
 #include <string>
@@ -57,8 +59,10 @@ void AgentStep(benchmark::State& state, const AlgorithmConfig& algorithm) {
   state.SetItemsProcessed(state.iterations());
 }
 void BM_AgentStep(benchmark::State& state) { AgentStep(state, AlgorithmConfig{}); }
+void BM_AgentStepSphereCones(benchmark::State& state) { AgentStep(state, *PresetConfig("interval-v4")); }
 void BM_AgentStepGreedy(benchmark::State& state) { AgentStep(state, *PresetConfig("interval-greedy")); }
 BENCHMARK(BM_AgentStep)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AgentStepSphereCones)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AgentStepGreedy)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
 
 void BM_S3RunInProcess(benchmark::State& state) {

@@ -186,17 +186,88 @@ double BoxMarginAt(const MarginSetup& m, double t) {
   return (gmax > 0.0 ? std::sqrt(out2) : gmax) - m.r0;
 }
 
-// The minimum of BoxMarginAt over [0, T] (the header's kBox paragraph). The
-// primary breakpoints (0, T, the growth limit, the kinks of |m_i(t)|) cut
-// [0, T] into pieces on which every g_i is affine; by convexity the minimum
-// lies on a piece next to the least primary point, and on a piece it is at
-// an end, a zero or a crossing of the g_i (the inside part, max g_i, is
-// piecewise affine), or at the stationary point of |max(g, 0)| between zeros.
-// `stop`: a test of a value; once the least primary value passes it, that
-// value is returned (an upper bound of the minimum) and `stopped` set.
+// The per-axis g_i(t) = |m_i(t)| - h_i(t) as alpha_i + beta_i t on a piece
+// of [0, T] between the primary breakpoints below (where every g_i is
+// affine), from a time `tm` inside it.
+struct AffineG {
+  double alpha[3], beta[3];
+};
+AffineG AffineAt(const MarginSetup& m, double tm) {
+  AffineG g;
+  for (int i = 0; i < 3; ++i) {
+    const double sg = m.s[i] + m.u[i] * tm >= 0.0 ? 1.0 : -1.0;
+    g.alpha[i] = sg * m.s[i] - m.hs[i];
+    g.beta[i] = sg * m.u[i];
+    if (tm < m.growth_limit) {
+      g.beta[i] -= m.hv[i];
+    } else {
+      g.alpha[i] -= m.hv[i] * m.growth_limit;
+    }
+  }
+  return g;
+}
+
+// Whether the signed distance d (the header's kBox paragraph) does not fall
+// just after t, where `g` holds on a right neighbourhood of t: outside (some
+// g_i > 0) d = |max(g, 0)|, whose derivative has the sign of the sum of g_i
+// beta_i over the positive g_i; on the box's surface with an axis leaving
+// it, d rises; inside, d = max_i g_i, whose right derivative is the largest
+// beta_i among the largest g_i.
+bool RisesAfter(const AffineG& g, double t) {
+  double v[3], gmax = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    v[i] = g.alpha[i] + g.beta[i] * t;
+    gmax = std::max(gmax, v[i]);
+  }
+  if (gmax > 0.0) {
+    double slope = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      if (v[i] > 0.0) slope += v[i] * g.beta[i];
+    }
+    return slope >= 0.0;
+  }
+  double slope = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    if (v[i] == gmax) slope = std::max(slope, g.beta[i]);
+  }
+  return slope >= 0.0;
+}
+
+// The minimum of BoxMarginAt over [0, T] (the header's kBox paragraph). d is
+// convex, so its minimiser is where its right derivative first stops being
+// negative: first among the primary breakpoints (0, the growth limit, the
+// kinks of |m_i(t)|, T), which cut [0, T] into pieces on which every g_i is
+// affine; then, on the piece found, among the zeros and pairwise crossings
+// of the g_i, which cut it into parts where d is either |max(g, 0)| with a
+// fixed set of positive axes (smooth: its stationary point in closed form)
+// or a single affine g_i (least at the part's end). Only the signs of
+// derivatives are taken until the minimiser is known, then d once there.
+// `stop`: a test of a value; a probe at the midpoints' closest approach (an
+// upper bound of the minimum, usually near it) that passes it is returned
+// at once, and `stopped` set.
+// `argmin`, if given: where the returned value is taken (not with `stopped`).
 template <class Stop>
-double BoxMarginOver(const MarginSetup& m, double T, const Stop& stop, bool& stopped) {
+double BoxMarginOver(const MarginSetup& m, double T, const Stop& stop, bool& stopped, double* argmin = nullptr) {
   stopped = false;
+  T = std::max(0.0, T);
+  const double uu = m.u.squaredNorm();
+  const double t_probe = uu > 0.0 ? std::clamp(-m.s.dot(m.u) / uu, 0.0, T) : 0.0;
+  const double probe = BoxMarginAt(m, t_probe);
+  if (stop(probe)) {
+    stopped = true;
+    return probe;
+  }
+  // The least of the probe and the values at `ts`, and where it is.
+  const auto least = [&](std::initializer_list<double> ts) {
+    double best = probe, at = t_probe;
+    for (const double t : ts) {
+      const double v = BoxMarginAt(m, t);
+      if (v < best) best = v, at = t;
+    }
+    if (argmin != nullptr) *argmin = at;
+    return best;
+  };
+  if (!(T > 0.0)) return least({0.0});
   double p[6];
   int np = 0;
   p[np++] = 0.0;
@@ -207,64 +278,54 @@ double BoxMarginOver(const MarginSetup& m, double T, const Stop& stop, bool& sto
       if (k > 0.0 && k < T) p[np++] = k;
     }
   }
-  if (T > 0.0) p[np++] = T;
+  p[np++] = T;
   SortFew(p, np);
-  int best_k = 0;
-  double best = BoxMarginAt(m, p[0]);
-  for (int k = 1; k < np; ++k) {
-    const double v = BoxMarginAt(m, p[k]);
-    if (v < best) best = v, best_k = k;
+  // The piece (a, b] holding the minimiser (p[1] > p[0]: the others lie in
+  // (0, T)), with its coefficients g; at p[0] = 0 if d rises from there.
+  double a = p[0], b = p[1];
+  AffineG g = AffineAt(m, 0.5 * (a + b));
+  if (RisesAfter(g, a)) return least({a});
+  for (int k = 1; k + 1 < np; ++k) {
+    if (!(p[k + 1] > p[k])) continue;  // a breakpoint counted twice
+    const AffineG next = AffineAt(m, 0.5 * (p[k] + p[k + 1]));
+    if (RisesAfter(next, p[k])) break;
+    a = p[k];
+    b = p[k + 1];
+    g = next;
   }
-  if (stop(best)) {
-    stopped = true;
-    return best;
+  double z[7];
+  int nz = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (g.beta[i] != 0.0) {
+      const double t = -g.alpha[i] / g.beta[i];
+      if (t > a && t < b) z[nz++] = t;
+    }
+    const int j = (i + 1) % 3;
+    if (g.beta[i] != g.beta[j]) {
+      const double t = (g.alpha[j] - g.alpha[i]) / (g.beta[i] - g.beta[j]);
+      if (t > a && t < b) z[nz++] = t;
+    }
   }
-  const auto piece = [&](double a, double b) {
-    if (!(b > a)) return;
-    // g_i = alpha_i + beta_i t on (a, b).
-    const double tm = 0.5 * (a + b);
-    double alpha[3], beta[3];
-    for (int i = 0; i < 3; ++i) {
-      const double sg = m.s[i] + m.u[i] * tm >= 0.0 ? 1.0 : -1.0;
-      alpha[i] = sg * m.s[i] - m.hs[i];
-      beta[i] = sg * m.u[i];
-      if (tm < m.growth_limit) {
-        beta[i] -= m.hv[i];
-      } else {
-        alpha[i] -= m.hv[i] * m.growth_limit;
-      }
-    }
-    const auto consider = [&](double t) {
-      if (t > a && t < b) best = std::min(best, BoxMarginAt(m, t));
-    };
-    double z[5];
-    int nz = 0;
-    z[nz++] = a;
-    for (int i = 0; i < 3; ++i) {
-      if (beta[i] != 0.0) {
-        const double t = -alpha[i] / beta[i];
-        if (t > a && t < b) z[nz++] = t, consider(t);
-      }
-      const int j = (i + 1) % 3;
-      if (beta[i] != beta[j]) consider((alpha[j] - alpha[i]) / (beta[i] - beta[j]));
-    }
-    z[nz++] = b;
-    SortFew(z, nz);
-    for (int k = 0; k + 1 < nz; ++k) {
-      const double zm = 0.5 * (z[k] + z[k + 1]);
-      double ab = 0.0, bb = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        if (alpha[i] + beta[i] * zm > 0.0) ab += alpha[i] * beta[i], bb += beta[i] * beta[i];
-      }
-      if (bb > 0.0) {
-        const double t = std::clamp(-ab / bb, z[k], z[k + 1]);
-        best = std::min(best, BoxMarginAt(m, t));
-      }
-    }
-  };
-  if (best_k > 0) piece(p[best_k - 1], p[best_k]);
-  if (best_k + 1 < np) piece(p[best_k], p[best_k + 1]);
-  return best;
+  SortFew(z, nz);
+  z[nz++] = b;
+  // The part (a, e] holding the minimiser: the first whose end d does not fall after.
+  double e = b;
+  for (int q = 0; q < nz; ++q) {
+    e = z[q];
+    if (q + 1 == nz || RisesAfter(g, e)) break;
+    a = e;
+  }
+  // On (a, e): outside, the stationary point of |max(g, 0)| (clamped);
+  // inside, a single affine g_i falling to e. The value at a too: where a
+  // is a crossing of two g_i equal up to rounding, the sign taken there may
+  // be the lesser slope's, and the minimiser a itself.
+  const double tm = 0.5 * (a + e);
+  double ab = 0.0, bb = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (g.alpha[i] + g.beta[i] * tm > 0.0) ab += g.alpha[i] * g.beta[i], bb += g.beta[i] * g.beta[i];
+  }
+  const double t = bb > 0.0 ? std::clamp(-ab / bb, a, e) : e;
+  return least({a, t});
 }
 
 double MarginOver(const MarginSetup& m, double horizon_s) {
@@ -352,9 +413,37 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   const Eigen::Vector3d preferred = speed_mps * FlightDirection(preferred_path_angle_rad, preferred_yaw_rad);
   const double preferred_lag =
       lag_for(std::fabs(Wrap(preferred_yaw_rad - own_yaw)), std::fabs(preferred_path_angle_rad - own_el));
+  // Per obstacle, once per step: the margin's set-up at the current
+  // velocity, which every candidate flies for its turn lag.
+  // For the box cones also the least of that part over the whole horizon and
+  // where it is taken: the part over a lag L is the minimum over [0, L] of a
+  // convex function, so it is that least if L reaches its time, else the
+  // value at L.
+  std::vector<MarginSetup> before(n);
+  std::vector<double> before_min(n, kInf), before_at(n, 0.0);
+  const auto set_up_before = [&](const std::vector<ConeObstacle>& cones) {
+    for (std::size_t i = 0; i < n; ++i) {
+      before[i] = SetUpMargin(cones[i], own_velocity_mps, own_velocity_mps);
+      if (before[i].box) {
+        bool stopped = false;
+        before_min[i] = BoxMarginOver(
+            before[i], horizon, [](double) { return false; }, stopped, &before_at[i]);
+      }
+    }
+  };
+  set_up_before(obstacles);
+  // ConflictMarginWithLag, the part over the lag from the set-up above.
+  const auto margin_with_lag = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s) {
+    const ConeObstacle& o = obstacles[i];
+    if (!o.box || !(lag_s > 0.0)) return ConflictMarginWithLag(o, own_velocity_mps, v, lag_s, horizon);
+    const double lag = std::min(lag_s, horizon);
+    const double m1 = lag >= before_at[i] ? before_min[i] : BoxMarginAt(before[i], lag);
+    if (lag >= horizon) return m1;
+    return std::min(m1, ConflictMargin(AfterLag(o, own_velocity_mps, lag), own_velocity_mps, v, horizon - lag));
+  };
   double preferred_margin = kInf;
   for (std::size_t i = 0; i < n; ++i) {
-    const double m = ConflictMarginWithLag(obstacles[i], own_velocity_mps, preferred, preferred_lag, horizon);
+    const double m = margin_with_lag(i, preferred, preferred_lag);
     if (m <= 0.0) r.blocking.push_back(i);
     preferred_margin = std::min(preferred_margin, m);
   }
@@ -393,10 +482,6 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     return da != db ? da < db : a < b;
   });
 
-  // Per obstacle, once per step: the margin's set-up at the current
-  // velocity, which every candidate flies for its turn lag.
-  std::vector<MarginSetup> before(n);
-  for (std::size_t i = 0; i < n; ++i) before[i] = SetUpMargin(obstacles[i], own_velocity_mps, own_velocity_mps);
   // ConflictMarginWithLag of velocity v against obstacle i, but if the part
   // before the turn already `loses` (a test of it) that part alone: then
   // an upper bound of the margin, and `partial` says so.
@@ -432,12 +517,14 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   // least, so the bound is returned instead of the exact margin (the same
   // least, bit for bit, for a fraction of the cost).
   bool used_bound = false;  // lag_margin returned the bound
+  // `likely_loses`: the obstacle is expected to make the candidate lose (the
+  // one that made the last evaluation lose): no bound is tried first.
   const auto lag_margin = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s, const auto& loses, bool& partial,
-                              double floor) {
+                              double floor, bool likely_loses = false) {
     const ConeObstacle& o = (*margin_cones)[i];
     partial = false;
     used_bound = false;
-    if (o.box && margin_cones == &obstacles && floor < kInf) {
+    if (o.box && margin_cones == &obstacles && floor < kInf && !likely_loses) {
       const double bound = sphere_margin(i, v, lag_s);
       if (bound >= floor + kBoundSlack) {
         used_bound = true;
@@ -454,9 +541,9 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
         return m;
       }
       const double lag = std::min(lag_s, horizon);
-      const double m1 = BoxMarginOver(before[i], lag, loses, stopped);
+      const double m1 = lag >= before_at[i] ? before_min[i] : BoxMarginAt(before[i], lag);
       if (lag >= horizon || loses(m1)) {
-        partial = stopped || lag < horizon;
+        partial = lag < horizon;
         return m1;
       }
       const ConeObstacle later = AfterLag(o, own_velocity_mps, lag);
@@ -557,7 +644,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     bool inexact = false;  // a bound stood in for a positive margin
     for (std::size_t j = 0; j < n; ++j) {
       // Floor 0: a box obstacle whose sphere bound is positive does not block.
-      m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, blocks, partial, 0.0));
+      m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, blocks, partial, 0.0, j == 0));
       inexact = inexact || used_bound;
       if (m <= 0.0) {
         std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
@@ -592,8 +679,9 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
 
   // 2. Every candidate conflicts: the one whose worst margin (the deepest
   // predicted intrusion into any inflated safe sphere, over all obstacles)
-  // is smallest wins; equal margins go to the cheaper candidate. Here scan 1
-  // has evaluated every valid candidate but the preferred: a candidate whose
+  // is smallest wins; margins within kTie of the best go to the cheaper
+  // candidate (at equal cost the first in grid order). Here scan 1 has
+  // evaluated every valid candidate but the preferred: a candidate whose
   // bound from it is already below the best margin cannot win.
   r.blocked = true;
   // Every margin is then an intrusion: a candidate that breaks the passing
@@ -610,7 +698,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       o.velocity_half_mps.setZero();
     }
     margin_cones = &ungrown;
-    for (std::size_t i = 0; i < n; ++i) before[i] = SetUpMargin(ungrown[i], own_velocity_mps, own_velocity_mps);
+    set_up_before(ungrown);
     for (Evaluated& e : cand) {
       e.complete = false;
       e.margin_bound_m = kInf;
@@ -621,52 +709,100 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
           preferred_margin, ConflictMarginWithLag(ungrown[i], own_velocity_mps, preferred, preferred_lag, horizon));
     }
   }
-  double best_margin = -kInf;
-  best_cost = kInf;
-  std::size_t next = 0;  // into cand
-  for (std::size_t g = 0; g < grid.size(); ++g) {
-    const CandidateOffset& c = grid[g];
-    if (!valid(c)) continue;
-    // Scan 1's entries are in grid order; only the preferred is missing.
-    Evaluated fresh;
-    const Evaluated* ep = &fresh;
-    if (next < cand.size() && cand[next].grid_index == g) {
-      ep = &cand[next++];
-    } else {
-      fresh = evaluate(g, pref_cost_of(c));
+  // Every valid candidate in grid order: scan 1's entries and those it
+  // skipped (the preferred, whose margin is computed above).
+  std::vector<Evaluated> extra;
+  std::vector<Evaluated*> all;
+  all.reserve(cand.size() + 1);
+  {
+    std::size_t next = 0;  // into cand
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      if (next < cand.size() && cand[next].grid_index == g) {
+        ++next;
+        continue;
+      }
+      const CandidateOffset& c = grid[g];
+      if (!valid(c)) continue;
+      Evaluated fresh = evaluate(g, pref_cost_of(c));
       const auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
       if (same(fresh.yaw_rad, preferred_yaw_rad) && same(fresh.path_angle_rad, preferred_path_angle_rad)) {
         fresh.margin_bound_m = preferred_margin;  // the same velocity and lag: computed above
         fresh.complete = true;
       }
+      extra.push_back(fresh);
     }
-    const Evaluated& e = *ep;
-    const double pen = e.breaks_rule ? rule_penalty_m : 0.0;
-    if (e.margin_bound_m - pen < best_margin - kTie) continue;  // cannot win
-    double m = e.margin_bound_m;
-    if (!e.complete) {
-      // The obstacle that ended the last such evaluation first: the minimum
-      // does not depend on the order, and a loser is usually found at once.
-      const double cut = best_margin - kTie;
-      const auto loses = [cut, pen](double v) { return v - pen < cut; };
-      for (std::size_t j = 0; j < n; ++j) {
-        m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, loses, partial, m));
-        if (loses(m)) {  // cannot win
-          std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
-                      probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
-          break;
-        }
+    std::size_t i = 0, j = 0;
+    while (i < cand.size() || j < extra.size()) {
+      if (j == extra.size() || (i < cand.size() && cand[i].grid_index < extra[j].grid_index)) {
+        all.push_back(&cand[i++]);
+      } else {
+        all.push_back(&extra[j++]);
       }
     }
-    const double score = m - pen;
-    if (score > best_margin + kTie || (score >= best_margin - kTie && e.cost < best_cost)) {
-      best_margin = std::max(best_margin, score);
-      best_cost = e.cost;
-      r.yaw_rad = e.yaw_rad;
-      r.path_angle_rad = e.path_angle_rad;
-      r.worst_margin_m = m;
+  }
+  const auto score_of = [&](const Evaluated& e) { return e.margin_bound_m - (e.breaks_rule ? rule_penalty_m : 0.0); };
+  // The candidate's exact margin, unless it `loses` first (then an upper
+  // bound of it); either kept in the candidate. The obstacle that ended the
+  // last such evaluation goes first: the minimum does not depend on the
+  // order, and a loser is usually found at once.
+  const auto settle = [&](Evaluated& e, const auto& loses) {
+    if (e.complete) return;
+    double m = e.margin_bound_m;
+    for (std::size_t j = 0; j < n; ++j) {
+      m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, loses, partial, m, j == 0));
+      if (loses(m)) {
+        std::rotate(probe.begin(), probe.begin() + static_cast<std::ptrdiff_t>(j),
+                    probe.begin() + static_cast<std::ptrdiff_t>(j + 1));
+        e.margin_bound_m = m;
+        return;
+      }
+    }
+    e.margin_bound_m = m;
+    e.complete = true;
+  };
+  // The winner: of the candidates whose score (margin, less the convention's
+  // penalty) is within kTie of the best score, the cheapest; at equal cost
+  // the first in grid order. First the best score: from the candidate of the
+  // highest bound (usually near the best), then each candidate whose bound
+  // exceeds the best so far, settled against it (many candidates share the
+  // best score, e.g. where it is set before the turn takes effect: each stops
+  // at the obstacle that sets it). Then the contenders, whose bounds reach
+  // the best score less kTie, in cost order: the first whose exact score
+  // does is the winner.
+  Evaluated* seed = all.front();
+  for (Evaluated* e : all) {
+    if (score_of(*e) > score_of(*seed)) seed = e;
+  }
+  const auto never = [](double) { return false; };
+  settle(*seed, never);
+  double best_score = score_of(*seed);
+  for (Evaluated* e : all) {
+    if (score_of(*e) <= best_score) continue;
+    const double cut = best_score, pen = e->breaks_rule ? rule_penalty_m : 0.0;
+    settle(*e, [cut, pen](double v) { return v - pen <= cut; });
+    if (e->complete) best_score = score_of(*e);
+  }
+  const double cut = best_score - kTie;
+  std::vector<Evaluated*> contenders;
+  for (Evaluated* e : all) {
+    if (score_of(*e) >= cut) contenders.push_back(e);
+  }
+  std::sort(contenders.begin(), contenders.end(), [](const Evaluated* a, const Evaluated* b) {
+    return a->cost != b->cost ? a->cost < b->cost : a->grid_index < b->grid_index;
+  });
+  const Evaluated* winner = nullptr;
+  for (Evaluated* e : contenders) {
+    const double pen = e->breaks_rule ? rule_penalty_m : 0.0;
+    settle(*e, [cut, pen](double v) { return v - pen < cut; });
+    if (e->complete) {
+      winner = e;
+      break;
     }
   }
+  if (winner == nullptr) winner = seed;  // only if a margin is NaN: every comparison fails
+  r.yaw_rad = winner->yaw_rad;
+  r.path_angle_rad = winner->path_angle_rad;
+  r.worst_margin_m = winner->margin_bound_m;
   return r;
 }
 

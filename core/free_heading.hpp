@@ -26,8 +26,10 @@
 // to the next. Remaining ties go to the agent's right (rules of the air),
 // then level flight. If no candidate is free, the one with the largest
 // margin wins (the least intrusion, so the nearest and the earliest
-// conflicts weigh most: prioritised by [tau]); inside a safe sphere every
-// separating direction has the same margin and the cost decides.
+// conflicts weigh most: prioritised by [tau]): of the candidates whose
+// margin is within 1e-9 m of the largest, the cheapest (at equal cost the
+// first in grid order). Inside a safe sphere every separating direction
+// has the same margin and the cost decides.
 // Options (off in every preset; docs/RESULTS.md, issue 12's ring_16
 // bullet): a passing convention for converging obstacles that block the
 // way-point direction (PassingRule: the pair's relative motion circling

@@ -459,6 +459,91 @@ TEST(ChooseFreeHeading, SymmetricHeadOnPairBothGoToTheirOwnRight) {
   EXPECT_EQ(ra.path_angle_rad, 0.0);
 }
 
+TEST(ChooseFreeHeading, ChoiceIsTheRulesOverEveryCandidateOnRandomDenseSets) {
+  // Against the rule evaluated by brute force over the whole grid (each
+  // candidate's exact margin against every obstacle, its cost and turn lag
+  // as the header defines them), on random dense sets with the default
+  // options (box cones, reciprocal shares, the turn lag): if a candidate is
+  // free, the chosen one is free and none is cheaper; if none is, the chosen
+  // one's margin is within 1e-9 of the best and no candidate within it is
+  // cheaper. So the bounds, probes and pruning that spare most margins
+  // change nothing.
+  const AvoidanceConfig c;
+  const TurnLimits limits;
+  const auto g = MakeCandidateGrid(c);
+  Rng rng(4242);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * rng.Uniform(); };
+  int free_sets = 0, blocked_sets = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Eigen::Vector3d own = 18.0 * FlightDirection(uniform(-0.3, 0.3), uniform(-kPi, kPi));
+    const double pref_yaw = uniform(-kPi, kPi), pref_el = uniform(-0.4, 0.4);
+    const int n = 2 + static_cast<int>(uniform(0.0, 30.0));
+    const double spread = trial % 3 == 0 ? 25.0 : 120.0;  // every third: a closing crowd
+    std::vector<ConeObstacle> obs;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d p(uniform(-spread, spread), uniform(-spread, spread), uniform(-20, 20));
+      const Eigen::Vector3d aim(uniform(-10, 10), uniform(-10, 10), uniform(-3, 3));
+      ConeObstacle o = Obstacle(p, 18.0 * (aim - p).normalized(), uniform(5.0, 8.0));
+      o.box = true;
+      o.position_half_m = Eigen::Vector3d(uniform(0.1, 2.0), uniform(0.1, 2.0), uniform(0.1, 2.0));
+      o.velocity_half_mps = Eigen::Vector3d(uniform(0.0, 3.0), uniform(0.0, 3.0), uniform(0.0, 3.0));
+      o.position_radius_m = o.position_half_m.norm();
+      o.velocity_radius_mps = o.velocity_half_mps.norm();
+      o.share = uniform(0.3, 0.7);
+      obs.push_back(o);
+    }
+    const FreeHeadingResult r = ChooseFreeHeading(obs, g, own, 18.0, pref_yaw, pref_el, c, limits);
+    if (r.preferred_free) continue;
+    const double own_yaw = std::atan2(own.y(), own.x());
+    const double own_el = std::atan2(own.z(), std::hypot(own.x(), own.y()));
+    struct Scored {
+      double yaw, el, margin, cost;
+    };
+    std::vector<Scored> all;
+    for (const CandidateOffset& k : g) {
+      const double el = pref_el + k.elevation_rad;
+      if (std::fabs(el) > c.max_elevation_rad + 1e-9 && k.elevation_rad != 0.0) continue;
+      const double yaw = WrapAngle(pref_yaw + k.heading_rad);
+      const double dy = std::fabs(WrapAngle(yaw - own_yaw)), de = std::fabs(el - own_el);
+      const double lag = std::max(std::sqrt(dy / limits.yaw_accel_radps2), std::sqrt(de / limits.pitch_accel_radps2));
+      const Eigen::Vector3d v = 18.0 * FlightDirection(el, yaw);
+      double m = kInf;
+      for (const ConeObstacle& o : obs) m = std::min(m, ConflictMarginWithLag(o, own, v, lag, c.cone_horizon_s));
+      const double cost = std::fabs(k.heading_rad) + std::fabs(k.elevation_rad) + dy + de;
+      all.push_back({yaw, el, m, cost});
+    }
+    const auto chosen = std::find_if(all.begin(), all.end(), [&](const Scored& x) {
+      return std::fabs(WrapAngle(x.yaw - r.yaw_rad)) < 1e-12 && std::fabs(x.el - r.path_angle_rad) < 1e-12;
+    });
+    ASSERT_NE(chosen, all.end()) << "trial " << trial;
+    EXPECT_NEAR(r.worst_margin_m, chosen->margin, 1e-9) << "trial " << trial;
+    double best = -kInf;
+    for (const Scored& x : all) best = std::max(best, x.margin);
+    if (best > 0.0) {
+      ++free_sets;
+      EXPECT_FALSE(r.blocked);
+      EXPECT_GT(chosen->margin, 0.0) << "trial " << trial;
+      for (const Scored& x : all) {
+        if (x.margin > 0.0) {
+          EXPECT_GE(x.cost, chosen->cost - 1e-12) << "trial " << trial;
+        }
+      }
+    } else {
+      ++blocked_sets;
+      EXPECT_TRUE(r.blocked);
+      EXPECT_GE(chosen->margin, best - 1e-9) << "trial " << trial;
+      for (const Scored& x : all) {
+        if (x.margin >= best - 1e-9) {
+          EXPECT_GE(x.cost, chosen->cost - 1e-12) << "trial " << trial;
+        }
+      }
+    }
+  }
+  // Both branches were exercised.
+  EXPECT_GE(free_sets, 20);
+  EXPECT_GE(blocked_sets, 10);
+}
+
 // z of S x (v_b - v_a): > 0 if the pair's relative motion circles
 // counter-clockwise seen from above.
 double Circulation(const ConeObstacle& o, const Eigen::Vector3d& own) {
