@@ -199,6 +199,16 @@
         </liveliness>
       </qos>
       <times>
+        <!-- Nack suppression 30 ms (the default is 0). Every sample sent
+             to a reliable reader stays "underway" until this timer fires;
+             with 0 it has expired by the next write, so every write re-arms
+             it and wakes the event thread (Fast DDS 2.9,
+             ReaderProxy::from_unsent_to_status): a wake-up per sample in
+             every writing process. With 30 ms a write finds it running. A
+             NACK that comes within 30 ms of a sample's sending is ignored,
+             and the reader asks again at the next heartbeat (0.1 s).
+             docs/PERFORMANCE.md section 12. -->
+        <nackSupressionDuration><sec>0</sec><nanosec>30000000</nanosec></nackSupressionDuration>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
@@ -256,6 +266,8 @@
              participant lease (world/, docs/PERFORMANCE.md). -->
       </qos>
       <times>
+        <!-- Nack suppression: as on the tick writer. -->
+        <nackSupressionDuration><sec>0</sec><nanosec>30000000</nanosec></nackSupressionDuration>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
@@ -288,6 +300,8 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <times>
+        <!-- Nack suppression: as on the tick writer. -->
+        <nackSupressionDuration><sec>0</sec><nanosec>30000000</nanosec></nackSupressionDuration>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
