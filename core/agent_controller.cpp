@@ -204,6 +204,9 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
     const FreeHeadingResult fh =
         ChooseFreeHeading(cones, grid_, va_flight, spec_.speed_mps, pref_yaw, pref_el, ac,
                           {algorithm_.control.max_yaw_accel_radps2, algorithm_.control.max_pitch_accel_radps2});
+    out.decision.preferred_blocked = !fh.preferred_free;
+    out.decision.all_blocked = fh.blocked;
+    out.decision.chosen_margin_m = fh.worst_margin_m;
     if (!fh.preferred_free) {
       steer_to(fh.yaw_rad, fh.path_angle_rad);
       for (std::size_t i : fh.blocking) out.decision.obstacles[cone_index[i]].used = true;

@@ -50,6 +50,12 @@ struct Decision {
   double elevation_error_rad = 0.0;                            // commanded flight-path angle change
   Eigen::Vector3d accel_cmd_radps2 = Eigen::Vector3d::Zero();  // roll, pitch, yaw
   std::vector<ObstacleDecision> obstacles;
+  // Free-heading resolution only (diagnostics; no effect on the command):
+  // the way-point direction was blocked, every candidate was blocked (the
+  // largest margin won), and the chosen candidate's least margin (m).
+  bool preferred_blocked = false;
+  bool all_blocked = false;
+  double chosen_margin_m = 0.0;
 };
 
 struct StepOutput {

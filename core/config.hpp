@@ -51,6 +51,14 @@ struct EstimatorConfig {
   // the default over issue 12's evaluation set (docs/RESULTS.md, fourth round).
   int max_window_samples = 0;
   EstimatorFrame frame = EstimatorFrame::kRelative;
+  // > 0: each track's bound is, per axis, rel_accel_bound_mps2 plus this
+  // factor times the acceleration the track itself shows (the second
+  // difference of the position midpoints over two windows of
+  // window_samples). A neighbour looping back to a way-point turns at up to
+  // ~0.6 rad/s, ~10 m/s^2 at 18 m/s, and the fixed 4 m/s^2 box missed its
+  // velocity in 55-72 % of the steps within 100 m (issue 12, sixth round).
+  // 0 = off (every preset).
+  double observed_accel_factor = 0.0;
 };
 
 enum class AvoidanceMode {

@@ -34,8 +34,12 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s, const Eigen::Vect
   const std::size_t window = static_cast<std::size_t>(config_.window_samples);
   const std::size_t longest =
       std::max(window, config_.max_window_samples > 0 ? static_cast<std::size_t>(config_.max_window_samples) : window);
-  while (history_.size() > longest + 1) history_.pop_front();
+  const bool observed = config_.observed_accel_factor > 0.0;
+  // The observed acceleration needs two whole windows: 2 m + 1 samples.
+  const std::size_t kept = observed ? std::max(longest + 1, 2 * window + 1) : longest + 1;
+  while (history_.size() > kept) history_.pop_front();
   if (history_.size() < 2) return std::nullopt;
+  if (observed) return UpdateObservedAccel(window, longest, ground, own_velocity_mps);
   const double a = config_.rel_accel_bound_mps2;
   // Positions advance with a velocity held over each step, so the difference
   // over m steps is the mean of the m held velocities; the newest one differs
@@ -67,6 +71,51 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s, const Eigen::Vect
   }
   last_ = estimate;
   if (ground) return *last_ - IVec3(own_velocity_mps);  // last_ is the obstacle's own velocity
+  return last_;
+}
+
+std::optional<IVec3> VelocityEstimator::UpdateObservedAccel(std::size_t window, std::size_t longest, bool ground,
+                                                            const Eigen::Vector3d& own_velocity_mps) {
+  // The bound per axis: the configured one plus factor x the acceleration the
+  // track shows, the second difference of the midpoints over two windows
+  // ((S_k - 2 S_{k-m} + S_{k-2m}) / (m dt)^2); the configured bound alone
+  // until 2 m + 1 samples exist.
+  const double a0 = config_.rel_accel_bound_mps2;
+  Eigen::Vector3d a(a0, a0, a0);
+  if (history_.size() >= 2 * window + 1) {
+    const std::size_t n = history_.size();
+    const double span = static_cast<double>(window) * dt_s_;
+    const Eigen::Vector3d seen =
+        (history_[n - 1].Mid() - 2.0 * history_[n - 1 - window].Mid() + history_[n - 1 - 2 * window].Mid()) /
+        (span * span);
+    a += config_.observed_accel_factor * seen.cwiseAbs();
+  }
+  const auto window_box = [&](std::size_t m) {
+    const IVec3& newest = history_.back();
+    const IVec3& oldest = history_[history_.size() - 1 - m];
+    const double span = static_cast<double>(m);
+    const IVec3 mean = (newest - oldest) / Interval(span * dt_s_);
+    const double k = dt_s_ * (span + 1.0) * 0.5;
+    return IVec3{mean.x + Interval::Around(0.0, a.x() * k), mean.y + Interval::Around(0.0, a.y() * k),
+                 mean.z + Interval::Around(0.0, a.z() * k)};
+  };
+  IVec3 estimate = window_box(std::min(window, history_.size() - 1));
+  if (longest > window) {
+    IVec3 all = estimate;
+    for (std::size_t m = 1; m <= longest && m < history_.size(); ++m) {
+      if (m != window) all = Intersect(all, window_box(m));
+    }
+    if (!all.IsEmpty()) estimate = all;
+  }
+  if (last_) {
+    const IVec3 propagated{last_->x + Interval::Around(0.0, a.x() * dt_s_),
+                           last_->y + Interval::Around(0.0, a.y() * dt_s_),
+                           last_->z + Interval::Around(0.0, a.z() * dt_s_)};
+    const IVec3 both = Intersect(estimate, propagated);
+    if (!both.IsEmpty()) estimate = both;
+  }
+  last_ = estimate;
+  if (ground) return *last_ - IVec3(own_velocity_mps);
   return last_;
 }
 

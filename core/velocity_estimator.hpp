@@ -47,6 +47,9 @@ class VelocityEstimator {
  private:
   EstimatorConfig config_;
   double dt_s_;
+  // The set-membership update with EstimatorConfig::observed_accel_factor > 0.
+  std::optional<IVec3> UpdateObservedAccel(std::size_t window, std::size_t longest, bool ground,
+                                           const Eigen::Vector3d& own_velocity_mps);
   std::deque<IVec3> history_;
   std::optional<IVec3> last_;
 };

@@ -42,6 +42,7 @@ const std::vector<Key<core::EstimatorConfig>>& EstimatorKeys() {
       Real("rel_accel_bound_mps2", &S::rel_accel_bound_mps2, Range::kNonNegative),
       Integer("max_window_samples", &S::max_window_samples, 0, 100),
       Choice("frame", &S::frame, {core::EstimatorFrame::kRelative, core::EstimatorFrame::kOwnMotionRemoved}),
+      Real("observed_accel_factor", &S::observed_accel_factor, Range::kNonNegative),
   };
   return keys;
 }

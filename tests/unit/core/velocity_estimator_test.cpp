@@ -153,5 +153,65 @@ TEST(VelocityEstimator, RecoversWhenTheAccelerationBoundIsBroken) {
   EXPECT_TRUE(est->x.Contains(-20.0));
 }
 
+TEST(VelocityEstimator, ObservedAccelerationKeepsATurningNeighbourInTheBox) {
+  // EstimatorConfig::observed_accel_factor (issue 12, sixth round): a
+  // neighbour looping back to a way-point, 18 m/s at 0.5 rad/s (9 m/s^2
+  // across its track, beyond the 4 m/s^2 bound), measured in boxes of
+  // +-1 m. With the fixed bound the box misses the velocity held over the
+  // last step in most steps of the turn; with the bound raised by the
+  // track's own second difference it holds it once two windows exist. On a
+  // straight track the boxes stay within 25 % of the fixed bound's widths.
+  EstimatorConfig fixed;
+  EstimatorConfig observed;
+  observed.observed_accel_factor = 1.0;
+  const double dt = 0.25, w = 0.5, speed = 18.0;
+  for (std::uint64_t seed : {2u, 11u, 23u}) {
+    VelocityEstimator ef(fixed, dt), eo(observed, dt);
+    Rng rng(seed);
+    Eigen::Vector3d p(80, 20, 0);
+    double heading = 1.0;
+    Eigen::Vector3d v_held = speed * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+    int missed_fixed = 0, missed_observed = 0, n = 0;
+    for (int k = 0; k < 60; ++k) {
+      Eigen::Vector3d meas = p;
+      for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.0, std::min(1.0, rng.Normal(0.3)));
+      const IVec3 box = IVec3::Around(meas, 1.0);
+      const auto bf = ef.Update(box), bo = eo.Update(box);
+      ASSERT_EQ(bf.has_value(), bo.has_value());
+      // From the step after the first with two windows (the box propagated
+      // from before that was grown by the fixed bound).
+      if (bo && k >= 2 * fixed.window_samples + 2) {
+        ++n;
+        if (!bf->Contains(v_held)) ++missed_fixed;
+        if (!bo->Contains(v_held)) ++missed_observed;
+      }
+      heading += w * dt;
+      v_held = speed * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+      p += v_held * dt;
+    }
+    EXPECT_GT(missed_fixed, n / 2) << "seed " << seed;  // the fixed bound is broken: not vacuous
+    EXPECT_EQ(missed_observed, 0) << "seed " << seed;
+  }
+  // Straight flight: the track shows only noise, the boxes stay narrow.
+  VelocityEstimator ef(fixed, dt), eo(observed, dt);
+  Rng rng(7);
+  Eigen::Vector3d p(150, -40, 10);
+  const Eigen::Vector3d v(-20, 6, 1);
+  double wf = 0.0, wo = 0.0;
+  for (int k = 0; k < 80; ++k) {
+    Eigen::Vector3d meas = p;
+    for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.0, std::min(1.0, rng.Normal(0.3)));
+    const IVec3 box = IVec3::Around(meas, 1.0);
+    const auto bf = ef.Update(box), bo = eo.Update(box);
+    if (bo && k >= 10) {
+      EXPECT_TRUE(bo->Contains(v)) << "step " << k;
+      wf += bf->x.Width() + bf->y.Width() + bf->z.Width();
+      wo += bo->x.Width() + bo->y.Width() + bo->z.Width();
+    }
+    p += v * dt;
+  }
+  EXPECT_LT(wo, 1.25 * wf);
+}
+
 }  // namespace
 }  // namespace uavsim::core

@@ -53,7 +53,7 @@ constexpr std::size_t MemberCount() {
 // ExpectScenarioEq) and count it here; its reading and writing is one line
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
-static_assert(MemberCount<core::EstimatorConfig>() == 5, "compare the new EstimatorConfig member below");
+static_assert(MemberCount<core::EstimatorConfig>() == 6, "compare the new EstimatorConfig member below");
 static_assert(MemberCount<core::AvoidanceConfig>() == 28, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
@@ -71,6 +71,7 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.estimator.rel_accel_bound_mps2, b.estimator.rel_accel_bound_mps2);
   EXPECT_EQ(a.estimator.max_window_samples, b.estimator.max_window_samples);
   EXPECT_EQ(a.estimator.frame, b.estimator.frame);
+  EXPECT_EQ(a.estimator.observed_accel_factor, b.estimator.observed_accel_factor);
   EXPECT_EQ(a.avoidance.mode, b.avoidance.mode);
   EXPECT_EQ(a.avoidance.trigger, b.avoidance.trigger);
   EXPECT_EQ(a.avoidance.safety_factor, b.avoidance.safety_factor);
@@ -227,6 +228,7 @@ Scenario Awkward() {
   a.estimator.rel_accel_bound_mps2 = 1.0 / 7.0;
   a.estimator.max_window_samples = 13;
   a.estimator.frame = core::EstimatorFrame::kOwnMotionRemoved;
+  a.estimator.observed_accel_factor = 0.75;
   a.avoidance.mode = core::AvoidanceMode::kPoint;
   a.avoidance.trigger = core::ThreatTrigger::kInf;
   a.avoidance.safety_factor = 1.2;
@@ -349,6 +351,7 @@ TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
                           "rel_accel_bound_mps2:",
                           "max_window_samples:",
                           "frame:",
+                          "observed_accel_factor:",
                           "cone_growth_limit_s:",
                           "cone_uncertainty:",
                           "trigger:",
