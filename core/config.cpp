@@ -10,6 +10,14 @@ std::vector<std::string> PresetNames() {
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
   AlgorithmConfig c;  // the project defaults are the "interval" preset
   if (name == "interval") return c;
+  if (name == "interval-free-heading") {
+    c.avoidance.resolution = MultiObstacleResolution::kFreeHeading;
+    c.control.capture = WaypointCapture::kTurnCircle;
+    return c;
+  }
+  // Issue 12's sixth-round default stays out of every other preset, so that
+  // each keeps the estimator it was measured with.
+  c.estimator.observed_accel_factor = 0.0;
   if (name == "off") {
     c.avoidance.mode = AvoidanceMode::kOff;
     return c;
@@ -38,11 +46,6 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
     // The default of issue 12's fourth round: the free-heading cones grow
     // with the circumscribed spheres of the boxes [S] and [v_b].
     c.avoidance.cone_uncertainty = ConeUncertainty::kSphere;
-    return c;
-  }
-  if (name == "interval-free-heading") {
-    c.avoidance.resolution = MultiObstacleResolution::kFreeHeading;
-    c.control.capture = WaypointCapture::kTurnCircle;
     return c;
   }
   if (name == "interval-paper") {

@@ -57,8 +57,11 @@ struct EstimatorConfig {
   // window_samples). A neighbour looping back to a way-point turns at up to
   // ~0.6 rad/s, ~10 m/s^2 at 18 m/s, and the fixed 4 m/s^2 box missed its
   // velocity in 55-72 % of the steps within 100 m (issue 12, sixth round).
-  // 0 = off (every preset).
-  double observed_accel_factor = 0.0;
+  // 1 in the default "interval" (and "interval-free-heading") since issue
+  // 12's sixth round: 27 collided runs of 5700 against 53 on seeds
+  // 1001..1100, 2001..2100 and 3001..3100, every way-point reached
+  // (docs/results_notes.md); 0 = off, as in every other preset.
+  double observed_accel_factor = 1.0;
 };
 
 enum class AvoidanceMode {

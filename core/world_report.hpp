@@ -90,7 +90,7 @@ std::optional<std::string> UnquoteReportValue(const std::string& text);
 // The human summary of a run, both run modes (the in-process run prints its
 // per-pair and per-agent lines before it):
 //   outcome: s2_head_on seed 1: 139 steps (34.750 s simulated), 0 collisions, way-points 2/2, 0 lost, end all_arrived
-//   state hash: 941c8106dc2a9659
+//   state hash: 55e905f9d2434322
 //   wall time: 0.156 s (899.6 steps/s)
 std::string FormatRunSummary(const WorldOutcomeReport& r);
 

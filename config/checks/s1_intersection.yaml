@@ -1,6 +1,6 @@
 # Expectations of `uavsim run --in-process config/scenarios/s1_intersection.yaml
 # --seed 1 --record FILE.db`, checked with `uavsim check FILE.db THIS_FILE`.
-# Seed 1 gives: no collision, A1-A2 minimum clearance 25.67 m at t = 14.37 s,
+# Seed 1 gives: no collision, A1-A2 minimum clearance 28.67 m at t = 14.29 s,
 # A1 and A2 at their way-points at 27.75 s (all_arrived, 111 steps; with the
 # cones from the circumscribed spheres, before issue 12's fifth round, A1
 # missed its way-point on the first pass and the turn-circle capture brought
@@ -13,7 +13,9 @@ min_clearance_m:
   A1-A2: 10.0
 waypoints_reached_by_s: 55
 end_reason: all_arrived
-state_hash: "8ca6351c5c686f4a"
+state_hash: "8e48ff7681af4a6a"
+# (8ca6351c5c686f4a before issue 12's sixth round: the estimator's bound
+# now grows with the acceleration each track shows, observed_accel_factor 1)
 # An agent step takes 5-70 us here, but it is measured in wall time: a
 # process preempted during its step counts the wait, and with ctest's jobs
 # in parallel a few steps reach 2 ms. (The distributed record check of S2

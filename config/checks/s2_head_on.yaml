@@ -1,7 +1,7 @@
 # Expectations of `uavsim run --in-process config/scenarios/s2_head_on.yaml
 # --seed 1 --record FILE.db`, checked with `uavsim check FILE.db THIS_FILE`.
-# Seed 1 gives: no collision, A1-A2 minimum clearance 9.12 m at t = 13.88 s
-# (centre distance 14.12 m; the safe radius r_a + 2 r_b is 7.5 m; 18.66 m with
+# Seed 1 gives: no collision, A1-A2 minimum clearance 11.08 m at t = 13.87 s
+# (centre distance 16.08 m; 9.12 m before issue 12's sixth round; the safe radius r_a + 2 r_b is 7.5 m; 18.66 m with
 # the cones from the circumscribed spheres, before issue 12's fifth round),
 # A1 and A2 at their way-points at 34.75 s (all_arrived, 139 steps),
 # well under 100 us for the slowest agent step. The thresholds keep a margin
@@ -12,7 +12,9 @@ min_clearance_m:
   A1-A2: 7.0
 waypoints_reached_by_s: 36
 end_reason: all_arrived
-state_hash: "941c8106dc2a9659"
+state_hash: "55e905f9d2434322"
+# (941c8106dc2a9659 before issue 12's sixth round: the estimator's bound
+# now grows with the acceleration each track shows, observed_accel_factor 1)
 # An agent step takes 5-70 us here, but it is measured in wall time: a
 # process preempted during its step counts the wait, and with ctest's jobs
 # in parallel a few steps reach 2 ms. (The distributed record check of S2

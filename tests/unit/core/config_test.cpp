@@ -37,6 +37,17 @@ TEST(Presets, FourthRoundOptionsAreOffInEveryPreset) {
   }
 }
 
+TEST(Presets, ObservedAccelerationBoundIsInTheDefaultOnly) {
+  // Issue 12's sixth round: estimator.observed_accel_factor 1 in "interval"
+  // (and "interval-free-heading", the same by name), 0 in every other preset.
+  for (const std::string& n : PresetNames()) {
+    const AlgorithmConfig p = *PresetConfig(n);
+    const bool default_preset = n == "interval" || n == "interval-free-heading";
+    EXPECT_EQ(p.estimator.observed_accel_factor, default_preset ? 1.0 : 0.0) << n;
+  }
+  EXPECT_EQ(AlgorithmConfig{}.estimator.observed_accel_factor, 1.0);
+}
+
 TEST(Presets, IntervalV4IsTheDefaultWithTheCircumscribedSpheres) {
   // Issue 12's fifth round made the cones from the boxes the default; the
   // fourth round's default stays reachable as "interval-v4", and the

@@ -31,6 +31,7 @@ TEST(VelocityEstimator, BothModesEncloseTheTruthAndSetMembershipIsNarrower) {
   for (auto mode : {VelocityEstimatorMode::kPaperDifference, VelocityEstimatorMode::kSetMembership}) {
     EstimatorConfig c;
     c.mode = mode;
+    c.observed_accel_factor = 0.0;  // the fixed bound, whose widths are checked below
     VelocityEstimator e(c, 0.25);
     Rng rng(11);
     Track t;
@@ -162,6 +163,7 @@ TEST(VelocityEstimator, ObservedAccelerationKeepsATurningNeighbourInTheBox) {
   // track's own second difference it holds it once two windows exist. On a
   // straight track the boxes stay within 25 % of the fixed bound's widths.
   EstimatorConfig fixed;
+  fixed.observed_accel_factor = 0.0;
   EstimatorConfig observed;
   observed.observed_accel_factor = 1.0;
   const double dt = 0.25, w = 0.5, speed = 18.0;
