@@ -9,6 +9,15 @@
 namespace uavsim::core {
 namespace {
 
+// A position measurement: `p` plus per-axis Gaussian noise of `sigma`,
+// clipped to +-`half`, as the box of half-width `half` around it (which
+// therefore holds `p`).
+IVec3 NoisyBox(Rng& rng, const Eigen::Vector3d& p, double sigma, double half) {
+  Eigen::Vector3d meas = p;
+  for (int i = 0; i < 3; ++i) meas[i] += std::max(-half, std::min(half, rng.Normal(sigma)));
+  return IVec3::Around(meas, half);
+}
+
 TEST(VelocityEstimator, PaperDifferenceIsEq3) {
   EstimatorConfig c;
   c.mode = VelocityEstimatorMode::kPaperDifference;
@@ -38,9 +47,7 @@ TEST(VelocityEstimator, BothModesEncloseTheTruthAndSetMembershipIsNarrower) {
     double width_sum = 0;
     int n = 0;
     for (int k = 0; k < 40; ++k) {
-      Eigen::Vector3d meas = t.p;
-      for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
-      const auto est = e.Update(IVec3::Around(meas, 1.5));
+      const auto est = e.Update(NoisyBox(rng, t.p, 0.5, 1.5));
       if (est) {
         EXPECT_TRUE(est->Contains(t.v)) << "mode " << ToString(mode) << " step " << k;
         if (k >= 8) {  // steady state: the full window is available
@@ -79,9 +86,7 @@ TEST(VelocityEstimator, IntersectedWindowsStayAnEnclosureAndOnlyNarrow) {
     double w1 = 0, w2 = 0;
     int n = 0;
     for (int k = 0; k < 120; ++k) {
-      Eigen::Vector3d meas = p;
-      for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
-      const IVec3 box = IVec3::Around(meas, 1.5);
+      const IVec3 box = NoisyBox(rng, p, 0.5, 1.5);
       const auto b1 = e1.Update(box), b2 = e2.Update(box);
       ASSERT_EQ(b1.has_value(), b2.has_value());
       if (b2) {
@@ -120,9 +125,7 @@ TEST(VelocityEstimator, OwnMotionRemovedBoundsTheObstaclesAccelerationAlone) {
   Eigen::Vector3d va_prev = va;
   int missed_relative = 0;
   for (int k = 0; k < 60; ++k) {
-    Eigen::Vector3d meas = pb - pa;
-    for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.5, std::min(1.5, rng.Normal(0.5)));
-    const IVec3 box = IVec3::Around(meas, 1.5);
+    const IVec3 box = NoisyBox(rng, pb - pa, 0.5, 1.5);
     const auto br = er.Update(box);
     const auto bg = eg.Update(box, travel, va);
     if (bg) {
@@ -175,9 +178,7 @@ TEST(VelocityEstimator, ObservedAccelerationKeepsATurningNeighbourInTheBox) {
     Eigen::Vector3d v_held = speed * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
     int missed_fixed = 0, missed_observed = 0, n = 0;
     for (int k = 0; k < 60; ++k) {
-      Eigen::Vector3d meas = p;
-      for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.0, std::min(1.0, rng.Normal(0.3)));
-      const IVec3 box = IVec3::Around(meas, 1.0);
+      const IVec3 box = NoisyBox(rng, p, 0.3, 1.0);
       const auto bf = ef.Update(box), bo = eo.Update(box);
       ASSERT_EQ(bf.has_value(), bo.has_value());
       // From the step after the first with two windows (the box propagated
@@ -201,9 +202,7 @@ TEST(VelocityEstimator, ObservedAccelerationKeepsATurningNeighbourInTheBox) {
   const Eigen::Vector3d v(-20, 6, 1);
   double wf = 0.0, wo = 0.0;
   for (int k = 0; k < 80; ++k) {
-    Eigen::Vector3d meas = p;
-    for (int i = 0; i < 3; ++i) meas[i] += std::max(-1.0, std::min(1.0, rng.Normal(0.3)));
-    const IVec3 box = IVec3::Around(meas, 1.0);
+    const IVec3 box = NoisyBox(rng, p, 0.3, 1.0);
     const auto bf = ef.Update(box), bo = eo.Update(box);
     if (bo && k >= 10) {
       EXPECT_TRUE(bo->Contains(v)) << "step " << k;
