@@ -243,7 +243,7 @@ int Run(const Options& opt) {
     if (m != kScenarioMode && !core::PresetConfig(m)) {
       std::cerr << "uavsim: error: montecarlo: --modes: unknown mode '" << m
                 << "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, interval-v4, "
-                   "interval, "
+                   "interval-v5, interval, "
                    "scenario)\n";
       return 2;
     }
@@ -374,7 +374,7 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--modes", opt->modes,
                   "Comma-separated: off, point, orca, interval-paper, interval-greedy, interval-free-heading, "
-                  "interval-v4, interval, scenario (the file's own algorithm)")
+                  "interval-v4, interval-v5, interval, scenario (the file's own algorithm)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
             const std::vector<std::string> modes = SplitModes(value);
@@ -383,7 +383,7 @@ std::function<int()> AddMonteCarloCommand(CLI::App& app) {
               if (m != kScenarioMode && !core::PresetConfig(m)) {
                 return "unknown mode '" + m +
                        "' (known: off, point, orca, interval-paper, interval-greedy, interval-free-heading, "
-                       "interval-v4, interval, "
+                       "interval-v4, interval-v5, interval, "
                        "scenario)";
               }
             }

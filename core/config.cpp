@@ -3,8 +3,8 @@
 namespace uavsim::core {
 
 std::vector<std::string> PresetNames() {
-  return {"off",         "point",   "orca", "interval-paper", "interval-greedy", "interval-free-heading",
-          "interval-v4", "interval"};
+  return {"off",         "point",       "orca",    "interval-paper", "interval-greedy", "interval-free-heading",
+          "interval-v4", "interval-v5", "interval"};
 }
 
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
@@ -18,6 +18,9 @@ std::optional<AlgorithmConfig> PresetConfig(const std::string& name) {
   // Issue 12's sixth-round default stays out of every other preset, so that
   // each keeps the estimator it was measured with.
   c.estimator.observed_accel_factor = 0.0;
+  // The default of issue 12's fifth round: the box cones with the fixed
+  // acceleration bound.
+  if (name == "interval-v5") return c;
   if (name == "off") {
     c.avoidance.mode = AvoidanceMode::kOff;
     return c;

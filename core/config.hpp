@@ -254,8 +254,9 @@ struct AlgorithmConfig {
 // guidance, estimator window 8 and 1 m/s^2), "interval-free-heading"
 // (free-heading resolution and turn-circle capture by name: today the same
 // as "interval"), "interval-v4" (the default of issue 12's fourth round:
-// the cones from the circumscribed spheres of the boxes), "interval" (the
-// project defaults).
+// the cones from the circumscribed spheres of the boxes), "interval-v5" (the
+// default of issue 12's fifth round: the box cones, the estimator's fixed
+// acceleration bound), "interval" (the project defaults).
 std::vector<std::string> PresetNames();
 // The preset's configuration, or nullopt for an unknown name.
 std::optional<AlgorithmConfig> PresetConfig(const std::string& name);

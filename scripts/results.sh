@@ -10,9 +10,9 @@ UAVSIM="$BUILD/cli/uavsim"
 RUNS=${RUNS:-100}
 # Every scenario with every mode, the same seeds: no avoidance, the point
 # geometry, ORCA, the paper's literal choices, the defaults before issue 12
-# (interval-greedy), the default of issue 12's fourth round (interval-v4) and
-# the project defaults (interval).
-MODES=off,point,orca,interval-paper,interval-greedy,interval-v4,interval
+# (interval-greedy), the defaults of issue 12's fourth and fifth rounds
+# (interval-v4, interval-v5) and the project defaults (interval).
+MODES=off,point,orca,interval-paper,interval-greedy,interval-v4,interval-v5,interval
 DENSE="ring_16 ring_32 sphere_16 crowd_24"
 PYTHON=${PYTHON:-python3}
 tmp=$(mktemp -d)
@@ -58,7 +58,9 @@ rate-limited dynamics; `interval-paper` the paper's literal choices;
 `interval-greedy` the defaults before issue 12 (greedy intersection, the
 paper's PD way-point guidance); `interval-v4` the default of issue 12's
 fourth round (the free-heading cones grown by the spheres around the
-uncertainty boxes); `interval` the project's defaults (README, "Algorithm
+uncertainty boxes); `interval-v5` the default of issue 12's fifth round
+(the cones from the boxes themselves, the estimator's fixed acceleration
+bound); `interval` the project's defaults (README, "Algorithm
 choices").
 
 ## The paper's Table V (MATLAB)

@@ -8,8 +8,9 @@ namespace uavsim::core {
 namespace {
 
 TEST(Presets, NamesAndUnknown) {
-  EXPECT_EQ(PresetNames(), (std::vector<std::string>{"off", "point", "orca", "interval-paper", "interval-greedy",
-                                                     "interval-free-heading", "interval-v4", "interval"}));
+  EXPECT_EQ(PresetNames(),
+            (std::vector<std::string>{"off", "point", "orca", "interval-paper", "interval-greedy",
+                                      "interval-free-heading", "interval-v4", "interval-v5", "interval"}));
   for (const std::string& n : PresetNames()) EXPECT_TRUE(PresetConfig(n).has_value()) << n;
   EXPECT_FALSE(PresetConfig("Interval").has_value());
   EXPECT_FALSE(PresetConfig("").has_value());
@@ -46,6 +47,24 @@ TEST(Presets, ObservedAccelerationBoundIsInTheDefaultOnly) {
     EXPECT_EQ(p.estimator.observed_accel_factor, default_preset ? 1.0 : 0.0) << n;
   }
   EXPECT_EQ(AlgorithmConfig{}.estimator.observed_accel_factor, 1.0);
+}
+
+TEST(Presets, IntervalV5IsTheDefaultWithTheFixedAccelerationBound) {
+  // Issue 12's sixth round raised each track's acceleration bound by the
+  // acceleration it shows; the fifth round's default stays reachable as
+  // "interval-v5": the same configuration with the observed part off.
+  const AlgorithmConfig d = *PresetConfig("interval");
+  AlgorithmConfig v5 = *PresetConfig("interval-v5");
+  EXPECT_EQ(d.estimator.observed_accel_factor, 1.0);
+  EXPECT_EQ(v5.estimator.observed_accel_factor, 0.0);
+  EXPECT_EQ(v5.avoidance.cone_uncertainty, ConeUncertainty::kBox);
+  EXPECT_EQ(v5.avoidance.resolution, d.avoidance.resolution);
+  EXPECT_EQ(v5.avoidance.responsibility, d.avoidance.responsibility);
+  EXPECT_EQ(v5.avoidance.cone_horizon_s, d.avoidance.cone_horizon_s);
+  EXPECT_EQ(v5.control.kp, d.control.kp);
+  EXPECT_EQ(v5.control.capture, d.control.capture);
+  EXPECT_EQ(v5.estimator.window_samples, d.estimator.window_samples);
+  EXPECT_EQ(v5.estimator.rel_accel_bound_mps2, d.estimator.rel_accel_bound_mps2);
 }
 
 TEST(Presets, IntervalV4IsTheDefaultWithTheCircumscribedSpheres) {

@@ -491,7 +491,7 @@ std::vector<BadCase> BadCases() {
       {"HugeSeed", Header("seed: 18446744073709551616\n"), "t.yaml:2:1: seed: "},
       {"UnknownPreset", Header("algorithm:\n  preset: fancy\n"),
        "t.yaml:3:3: algorithm.preset: unknown preset, expected one of: off, point, orca, "
-       "interval-paper, interval-greedy, interval-free-heading, interval-v4, interval (got fancy)"},
+       "interval-paper, interval-greedy, interval-free-heading, interval-v4, interval-v5, interval (got fancy)"},
       {"AlgorithmNotMapping", Header("algorithm: interval\n"), "t.yaml:2:1: algorithm: must be a mapping"},
       {"NullName", "name:\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must be a string (got null)"},
       {"EmptyName", "name: ''\n" + std::string(kAgentsBlock), "t.yaml:1:1: name: must not be empty"},
