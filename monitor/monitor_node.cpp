@@ -105,9 +105,15 @@ int MonitorNode::Run() {
     node_.wakeup().WaitFor(std::chrono::milliseconds(100));
   }
   // States may still be on their way when the shutdown comes: give the
-  // recorder a moment to complete the runs whose outcome it has.
+  // recorder a moment to complete the runs whose outcome it has, and the
+  // outcome of an assigned run a moment to come. The shutdown command can
+  // overtake the outcome: a monitor that joined just before a run of 0.1 s
+  // had its outcome reader matched after the world had written the outcome
+  // (TRANSIENT_LOCAL hands it over on the match, which came after the
+  // shutdown; the interop test's record then had no summary).
   const auto pending = [&] {
-    return std::any_of(runs_.begin(), runs_.end(), [](const auto& kv) { return kv.second.summary.has_value(); });
+    return std::any_of(runs_.begin(), runs_.end(),
+                       [](const auto& kv) { return kv.second.summary.has_value() || kv.second.scenario.has_value(); });
   };
   const auto drain_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(std::max(2.0, options_.repair_wait_s)));
