@@ -432,6 +432,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     }
   };
   set_up_before(obstacles);
+
   // ConflictMarginWithLag, the part over the lag from the set-up above.
   const auto margin_with_lag = [&](std::size_t i, const Eigen::Vector3d& v, double lag_s) {
     const ConeObstacle& o = obstacles[i];
@@ -654,23 +655,26 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
         break;
       }
     }
-    if (!blocked && !dearer && inexact) {
-      // Free: its exact least margin (the bounds only showed it positive).
-      const auto never = [](double) { return false; };
-      double exact = kInf;
-      for (std::size_t j = 0; j < n; ++j) {
-        exact = std::min(exact, lag_margin(j, e.velocity_mps, e.lag_s, never, partial, exact));
-      }
-      m = exact;
-    }
     e.margin_bound_m = m;
     if (!blocked && !dearer) {
-      e.complete = true;
+      e.complete = !inexact;
       best_cost = e.cost;
       best = cand.size() - 1;
     }
   }
   if (best != kNone) {
+    if (!cand[best].complete) {
+      // Free: its exact least margin (the bounds only showed it positive),
+      // for the winner only.
+      Evaluated& e = cand[best];
+      const auto never = [](double) { return false; };
+      double exact = kInf;
+      for (std::size_t j = 0; j < n; ++j) {
+        exact = std::min(exact, lag_margin(j, e.velocity_mps, e.lag_s, never, partial, exact));
+      }
+      e.margin_bound_m = exact;
+      e.complete = true;
+    }
     r.yaw_rad = cand[best].yaw_rad;
     r.path_angle_rad = cand[best].path_angle_rad;
     r.worst_margin_m = cand[best].margin_bound_m;

@@ -26,10 +26,26 @@ IVec3 Cross(const IVec3& a, const IVec3& b) {
 }
 
 Interval Norm(const IVec3& a) {
+  namespace r = interval_rounding;
   if (a.IsEmpty()) return Interval::Empty();
-  const Interval lo2 = Sqr(Interval(a.x.Mig())) + Sqr(Interval(a.y.Mig())) + Sqr(Interval(a.z.Mig()));
-  const Interval hi2 = Sqr(Interval(a.x.Mag())) + Sqr(Interval(a.y.Mag())) + Sqr(Interval(a.z.Mag()));
-  return Hull(Sqrt(lo2), Sqrt(hi2));
+  // [sqrt(sum mig^2), sqrt(sum mag^2)] with each bound rounded outward: only
+  // the lower sum of the mig squares and the upper sum of the mag squares
+  // are formed (mig <= mag, so the other two bounds lie inside).
+  const double mx = a.x.Mig(), my = a.y.Mig(), mz = a.z.Mig();
+  const double gx = a.x.Mag(), gy = a.y.Mag(), gz = a.z.Mag();
+  // Squares below the rounding helpers' underflow range are moved an ulp
+  // down even from zero, so there mig^2 may round above mag^2: then both
+  // sums, as the hull of their square roots was formed before (the same
+  // bits either way).
+  constexpr double kSmall = 1e-144;
+  if ((gx > 0.0 && gx < kSmall) || (gy > 0.0 && gy < kSmall) || (gz > 0.0 && gz < kSmall)) {
+    const Interval lo2 = Sqr(Interval(mx)) + Sqr(Interval(my)) + Sqr(Interval(mz));
+    const Interval hi2 = Sqr(Interval(gx)) + Sqr(Interval(gy)) + Sqr(Interval(gz));
+    return Hull(Sqrt(lo2), Sqrt(hi2));
+  }
+  const double lo2 = r::AddDown(r::AddDown(r::MulDown(mx, mx), r::MulDown(my, my)), r::MulDown(mz, mz));
+  const double hi2 = r::AddUp(r::AddUp(r::MulUp(gx, gx), r::MulUp(gy, gy)), r::MulUp(gz, gz));
+  return Interval(lo2 > 0.0 ? r::SqrtDown(lo2) : 0.0, r::SqrtUp(hi2));
 }
 
 IVec3 Unit(const IVec3& a) { return a / Norm(a); }

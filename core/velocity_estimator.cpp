@@ -5,9 +5,24 @@
 
 namespace uavsim::core {
 
-VelocityEstimator::VelocityEstimator(const EstimatorConfig& config, double dt_s) : config_(config), dt_s_(dt_s) {
-  if (!(dt_s > 0.0)) throw std::invalid_argument("VelocityEstimator: dt_s must be > 0");
+namespace {
+
+// How many boxes the mode keeps: the two of a difference, or the longest
+// window's m + 1 (with the observed acceleration, two whole windows: 2 m + 1).
+std::size_t KeptSamples(const EstimatorConfig& config) {
   if (config.window_samples < 1) throw std::invalid_argument("VelocityEstimator: window_samples must be >= 1");
+  if (config.mode != VelocityEstimatorMode::kSetMembership) return 2;
+  const std::size_t window = static_cast<std::size_t>(config.window_samples);
+  const std::size_t longest =
+      std::max(window, config.max_window_samples > 0 ? static_cast<std::size_t>(config.max_window_samples) : window);
+  return config.observed_accel_factor > 0.0 ? std::max(longest + 1, 2 * window + 1) : longest + 1;
+}
+
+}  // namespace
+
+VelocityEstimator::VelocityEstimator(const EstimatorConfig& config, double dt_s)
+    : config_(config), dt_s_(dt_s), history_(KeptSamples(config)) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("VelocityEstimator: dt_s must be > 0");
 }
 
 std::optional<IVec3> VelocityEstimator::Update(const IVec3& s) {
@@ -18,15 +33,13 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s, const Eigen::Vect
                                                const Eigen::Vector3d& own_velocity_mps) {
   const bool ground =
       config_.mode == VelocityEstimatorMode::kSetMembership && config_.frame == EstimatorFrame::kOwnMotionRemoved;
-  history_.push_back(ground ? s + IVec3(own_travel_m) : s);
+  history_.Push(ground ? s + IVec3(own_travel_m) : s);
   if (config_.mode == VelocityEstimatorMode::kPaperDifference) {
-    while (history_.size() > 2) history_.pop_front();
     if (history_.size() < 2) return std::nullopt;
     last_ = (history_.back() - history_.front()) / Interval(dt_s_);
     return last_;
   }
   if (config_.mode == VelocityEstimatorMode::kMidpointDifference) {
-    while (history_.size() > 2) history_.pop_front();
     if (history_.size() < 2) return std::nullopt;
     last_ = (history_.back() - IVec3(history_.front().Mid())) / Interval(dt_s_);
     return last_;
@@ -35,9 +48,6 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s, const Eigen::Vect
   const std::size_t longest =
       std::max(window, config_.max_window_samples > 0 ? static_cast<std::size_t>(config_.max_window_samples) : window);
   const bool observed = config_.observed_accel_factor > 0.0;
-  // The observed acceleration needs two whole windows: 2 m + 1 samples.
-  const std::size_t kept = observed ? std::max(longest + 1, 2 * window + 1) : longest + 1;
-  while (history_.size() > kept) history_.pop_front();
   if (history_.size() < 2) return std::nullopt;
   if (observed) return UpdateObservedAccel(window, longest, ground, own_velocity_mps);
   const double a = config_.rel_accel_bound_mps2;

@@ -24,8 +24,9 @@
 // Units: m, s, m/s.
 #pragma once
 
-#include <deque>
+#include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "core/config.hpp"
 #include "core/ivec3.hpp"
@@ -50,7 +51,33 @@ class VelocityEstimator {
   // The set-membership update with EstimatorConfig::observed_accel_factor > 0.
   std::optional<IVec3> UpdateObservedAccel(std::size_t window, std::size_t longest, bool ground,
                                            const Eigen::Vector3d& own_velocity_mps);
-  std::deque<IVec3> history_;
+  // The newest boxes, oldest first: a ring of the capacity the mode keeps
+  // (adding to a full ring drops the oldest).
+  class History {
+   public:
+    explicit History(std::size_t capacity) : buf_(capacity) {}
+    void Push(const IVec3& v) {
+      if (size_ < buf_.size()) {
+        buf_[Slot(size_++)] = v;
+      } else {
+        buf_[head_] = v;
+        head_ = head_ + 1 == buf_.size() ? 0 : head_ + 1;
+      }
+    }
+    std::size_t size() const { return size_; }
+    const IVec3& operator[](std::size_t i) const { return buf_[Slot(i)]; }
+    const IVec3& front() const { return (*this)[0]; }
+    const IVec3& back() const { return (*this)[size_ - 1]; }
+
+   private:
+    std::size_t Slot(std::size_t i) const {
+      const std::size_t k = head_ + i;
+      return k >= buf_.size() ? k - buf_.size() : k;
+    }
+    std::vector<IVec3> buf_;
+    std::size_t head_ = 0, size_ = 0;
+  };
+  History history_;
   std::optional<IVec3> last_;
 };
 

@@ -175,6 +175,42 @@ TEST(IVec3Property, NormAndUnit) {
   EXPECT_GT(bounded_units, kBoxes / 4);
 }
 
+// Norm forms only the two bounds it returns; the result is the same, bit
+// for bit, as the hull of the square roots of both interval sums (its
+// formulation before), on random, huge, tiny, unbounded and zero boxes.
+TEST(IVec3Property, NormIsTheHullOfBothSumsBitForBit) {
+  const auto hull_of_sums = [](const IVec3& a) {
+    const Interval lo2 = Sqr(Interval(a.x.Mig())) + Sqr(Interval(a.y.Mig())) + Sqr(Interval(a.z.Mig()));
+    const Interval hi2 = Sqr(Interval(a.x.Mag())) + Sqr(Interval(a.y.Mag())) + Sqr(Interval(a.z.Mag()));
+    return Hull(Sqrt(lo2), Sqrt(hi2));
+  };
+  Gen g(107);
+  std::vector<IVec3> boxes;
+  for (int i = 0; i < 20 * kBoxes; ++i) {
+    IVec3 b = RandomBox(g);
+    const double scale = std::pow(10.0, U(g, -160, 160));
+    if (Pick(g, 3) == 0) b = b * Interval(scale);
+    boxes.push_back(b);
+  }
+  boxes.push_back({Interval(0.0), Interval(0.0), Interval(0.0)});
+  boxes.push_back({Interval(1.0, kInf), Interval(-2.0, 3.0), Interval(5.0)});
+  boxes.push_back({Interval(-kInf, kInf), Interval(0.0), Interval(0.0)});
+  boxes.push_back({Interval(1e300, 1.5e300), Interval(1e300), Interval(-1e300)});
+  boxes.push_back({Interval(1e-300, 2e-300), Interval(5e-324), Interval(0.0)});
+  int differ = 0;
+  for (const IVec3& b : boxes) {
+    const Interval got = Norm(b), want = hull_of_sums(b);
+    const bool same =
+        got.lo() == want.lo() && got.hi() == want.hi() && std::signbit(got.lo()) == std::signbit(want.lo());
+    if (!same) {
+      ++differ;
+      ADD_FAILURE() << Str(b) << ": " << got.ToString() << " against " << want.ToString();
+      if (differ > 5) break;
+    }
+  }
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(IVec3Property, MultiplyByRotation) {
   Gen g(104);
   int n = 0;
