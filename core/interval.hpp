@@ -108,6 +108,7 @@ class Interval {
   friend Interval operator/(const Interval& a, const Interval& b);
   friend Interval Sqr(const Interval& x);
   friend Interval Sqrt(const Interval& x);
+  friend Interval Scale(double k, const Interval& x);
   [[noreturn]] static void ThrowNaNPoint();
   [[noreturn]] static void ThrowBadBounds(double lo, double hi);
   [[noreturn]] static void ThrowMidOfEmpty();
@@ -188,6 +189,17 @@ inline Interval operator*(const Interval& a, const Interval& b) {
     }
   }
   return Interval::FromRounded(lo, hi);
+}
+
+// Interval(k) * x for a point k, without the general product's case
+// analysis: for a point factor its cases reduce to these (the same bits).
+inline Interval Scale(double k, const Interval& x) {
+  namespace r = interval_rounding;
+  if (std::isnan(k)) return Interval(k) * x;  // as the product: a NaN point is refused
+  if (x.IsEmpty()) return Interval::Empty();
+  if (k == 0.0 || (x.lo() == 0.0 && x.hi() == 0.0)) return Interval(0.0);
+  if (k < 0.0) return Interval::FromRounded(r::MulDown(k, x.hi()), r::MulUp(k, x.lo()));
+  return Interval::FromRounded(r::MulDown(k, x.lo()), r::MulUp(k, x.hi()));
 }
 
 // Division. If b contains zero the result is the hull of the true quotient

@@ -60,7 +60,7 @@ IVec3 Multiply(const Eigen::Matrix3d& m, const IVec3& v) {
   const Interval* c[3] = {&v.x, &v.y, &v.z};
   Interval r[3];
   for (int i = 0; i < 3; ++i) {
-    r[i] = Interval(m(i, 0)) * *c[0] + Interval(m(i, 1)) * *c[1] + Interval(m(i, 2)) * *c[2];
+    r[i] = Scale(m(i, 0), *c[0]) + Scale(m(i, 1), *c[1]) + Scale(m(i, 2), *c[2]);
   }
   return {r[0], r[1], r[2]};
 }

@@ -395,6 +395,27 @@ TEST(IntervalProperty, InlineOperatorsMatchReferenceBitForBit) {
   EXPECT_TRUE(SameInterval(Sqrt(Interval(-0.0, 2.0)), reference::Sqrt(Interval(-0.0, 2.0))));
 }
 
+// Scale(k, x), the product of a point and an interval without the general
+// case analysis, is Interval(k) * x bit for bit (points of every sign, zeros
+// of both signs, infinities, denormals; empty and edge intervals).
+TEST(IntervalProperty, ScaleMatchesThePointProductBitForBit) {
+  Gen g(17);
+  const double special[] = {0.0,     -0.0,  1.0,   -1.0, kInf, -kInf, std::numeric_limits<double>::denorm_min(),
+                            -1e-300, 1e300, -1e300};
+  int n = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Interval X = Pick(g, 2) == 0 ? RandomInterval(g) : EdgeInterval(g);
+    const Interval Xe = Pick(g, 50) == 0 ? Interval::Empty() : X;
+    const Interval P = Pick(g, 4) == 0 ? EdgeInterval(g) : RandomInterval(g);
+    const double k = Pick(g, 8) == 0 ? special[Pick(g, 10)] : (Pick(g, 2) ? P.lo() : P.hi());
+    if (std::isnan(k)) continue;
+    ASSERT_TRUE(SameInterval(Scale(k, Xe), Interval(k) * Xe)) << "k=" << k << " X=" << Xe.ToString();
+    ++n;
+  }
+  EXPECT_GE(n, 150000);
+  EXPECT_THROW(Scale(std::nan(""), Interval(1.0)), std::invalid_argument);
+}
+
 TEST(IntervalHand, Arithmetic) {
   EXPECT_TRUE(Tight(Interval(1, 2) + Interval(3, 4), 4, 6));
   EXPECT_TRUE(Tight(Interval(1, 2) - Interval(3, 4), -3, -1));
