@@ -1,7 +1,7 @@
 // Multi-host discovery: turns the --discovery-server / --peers settings of
 // NodeOptions into the participant's QoS. Each mode has its own participant
 // profile in the profiles file (config/dds/uavsim_profiles.xml):
-//   uavsim.participant                   default: multicast discovery, SHM + UDP
+//   uavsim.participant                   default: multicast discovery, UDPv4 only
 //   uavsim.participant.discovery_client  Discovery Server client, UDPv4 only
 //   uavsim.participant.initial_peers     unicast initial peers, UDPv4 only
 // The profile gives the transport and timings; the addresses come from the

@@ -17,7 +17,7 @@ struct NodeOptions {
   std::string profiles;  // XML profiles file ("" = resolve)
   std::string log_level = "info";
   // Multi-host discovery (dds/discovery.hpp), at most one of the two; both
-  // empty = the default profile (multicast discovery, shared memory + UDP).
+  // empty = the default profile (multicast discovery, UDPv4 only).
   std::string discovery_server;  // HOST[:PORT][,...]: Discovery Server client, UDP only
   std::string peers;             // HOST[:PORT][,...]: initial peers, UDP only
   // DDS-Security (dds/security.hpp): the directory made by

@@ -31,8 +31,34 @@
          monitor and spares. Ports beyond the 120th participant lie in the
          next domain's range, so a 128-participant run keeps domain+1 free
          (tests/domains.cmake). -->
+    <!-- Multi-host discovery (dds/discovery.hpp): the discovery-server option
+         (HOST[:PORT],...) (env UAVSIM_DISCOVERY_SERVER) selects
+         uavsim.participant.discovery_client, the peers option (HOST[:PORT],...) (env
+         UAVSIM_PEERS) uavsim.participant.initial_peers; the addresses come
+         from the option. Both are UDPv4 only: shared memory would bypass the
+         network (containers or namespaces with a separate /dev/shm discover
+         each other and then exchange nothing), and a process refuses a
+         multi-host profile that is not UDP only. The default profile
+         (multicast discovery) is UDP only too: shared memory cost every
+         process 2.4 MB more resident memory at 8 agents and 3.4 MB at 16,
+         growing with each peer's segment it maps, for no measured speed
+         (docs/PERFORMANCE.md section 13). maxInitialPeersRange: a peer
+         given without a port is tried on the discovery ports of the first 32
+         participants of the domain on that host. -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>uavsim.udpv4</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+
     <participant profile_name="uavsim.participant">
       <rtps>
+        <userTransports><transport_id>uavsim.udpv4</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <mutation_tries>400</mutation_tries>
           <discovery_config>
@@ -46,26 +72,6 @@
         </builtin>
       </rtps>
     </participant>
-
-    <!-- Multi-host discovery (dds/discovery.hpp): the discovery-server option
-         (HOST[:PORT],...) (env UAVSIM_DISCOVERY_SERVER) selects
-         uavsim.participant.discovery_client, the peers option (HOST[:PORT],...) (env
-         UAVSIM_PEERS) uavsim.participant.initial_peers; the addresses come
-         from the option. Both are UDPv4 only: shared memory would bypass the
-         network (containers or namespaces with a separate /dev/shm discover
-         each other and then exchange nothing), and a process refuses a
-         multi-host profile that is not UDP only. maxInitialPeersRange: a peer
-         given without a port is tried on the discovery ports of the first 32
-         participants of the domain on that host. -->
-    <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>uavsim.udpv4</transport_id>
-        <type>UDPv4</type>
-        <sendBufferSize>4194304</sendBufferSize>
-        <receiveBufferSize>4194304</receiveBufferSize>
-        <maxInitialPeersRange>32</maxInitialPeersRange>
-      </transport_descriptor>
-    </transport_descriptors>
 
     <participant profile_name="uavsim.participant.discovery_client">
       <rtps>
