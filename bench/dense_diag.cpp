@@ -9,8 +9,7 @@
 // 10 s ("loop"), and each agent's closest approach to its way-point.
 // Usage: dense_diag PRESET FIRST_SEED RUNS SCENARIO.yaml [--steps]
 // (--steps: every step of the last 10 s). DENSE_DIAG_OBSERVED_ACCEL=F sets
-// estimator.observed_accel_factor; DENSE_DIAG_VERTICAL=COST_RAD,MARGIN_M[,nearest]
-// avoidance.vertical_convention altitude-order (-nearest) with those costs.
+// estimator.observed_accel_factor.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,16 +59,6 @@ int main(int argc, char** argv) {
   s.algorithm.sensor = sensor;
   if (const char* f = std::getenv("DENSE_DIAG_OBSERVED_ACCEL"))
     s.algorithm.estimator.observed_accel_factor = std::atof(f);
-  if (const char* f = std::getenv("DENSE_DIAG_VERTICAL")) {
-    // COST_RAD,MARGIN_M[,nearest]: avoidance.vertical_convention altitude-order(-nearest).
-    s.algorithm.avoidance.vertical_convention = VerticalConvention::kAltitudeOrder;
-    char* end = nullptr;
-    s.algorithm.avoidance.vertical_convention_cost_rad = std::strtod(f, &end);
-    if (end && *end == ',') s.algorithm.avoidance.vertical_convention_margin_m = std::strtod(end + 1, &end);
-    if (end && std::string(end) == ",nearest") {
-      s.algorithm.avoidance.vertical_convention = VerticalConvention::kAltitudeOrderNearest;
-    }
-  }
   const double dt = s.dt_s;
   std::printf(
       "seed pair t_c dmin | per agent (A then B): tracked_s pref_blk_4s all_blk_4s all_blk_since_s n_block@-1s "

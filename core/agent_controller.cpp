@@ -149,13 +149,6 @@ StepOutput AgentController::Step(const AgentState& own, const std::vector<Observ
               k.velocity_half_mps = Eigen::Vector3d(c->x.Radius(), c->y.Radius(), c->z.Radius());
             }
           }
-          if (ac.vertical_convention == VerticalConvention::kFaceValue) {
-            k.vertical_face_value = true;
-          } else if (ac.vertical_convention != VerticalConvention::kNone) {
-            k.vertical_side = VerticalSide(
-                k.position_m, Eigen::Vector3d(m.relative_position_m.x.Radius(), m.relative_position_m.y.Radius(),
-                                              m.relative_position_m.z.Radius()));
-          }
           cones.push_back(k);
           cone_index.push_back(out.decision.obstacles.size());
         }

@@ -118,15 +118,6 @@ const char* ToString(EstimatorFrame f) { return f == EstimatorFrame::kRelative ?
 const char* ToString(BlockedChoice b) {
   return b == BlockedChoice::kLeastIntrusion ? "least-intrusion" : "midpoint-clearance";
 }
-const char* ToString(VerticalConvention v) {
-  switch (v) {
-    case VerticalConvention::kNone: return "none";
-    case VerticalConvention::kAltitudeOrder: return "altitude-order";
-    case VerticalConvention::kAltitudeOrderNearest: return "altitude-order-nearest";
-    case VerticalConvention::kFaceValue: return "face-value";
-  }
-  return "?";
-}
 const char* ToString(ConeUncertainty u) { return u == ConeUncertainty::kSphere ? "sphere" : "box"; }
 const char* ToString(WaypointCapture w) { return w == WaypointCapture::kPd ? "pd" : "turn-circle"; }
 

@@ -97,25 +97,6 @@ enum class PassingRule {
                       // seen from above (z of S x (v_b - v_a) > 0): both agents
                       // of the pair compute the same sign, whatever the geometry
 };
-// A vertical convention the two agents of a converging conflict share
-// (free-heading resolution, issue 12's seventh round). The reciprocal credit
-// of a vertical change (core/free_heading.cpp) assumes that the obstacle
-// mirrors it, i.e. that the higher agent of the pair climbs and the lower
-// descends; without a convention the candidate order (climbing before
-// descending at equal cost) makes both climb, so the two changes cancel.
-enum class VerticalConvention {
-  kNone,                  // the credit's side from the sign of S_z, no rule on the choice
-  kAltitudeOrder,         // each pair is ordered by a key odd in S (both agents see the
-                          // same order): S_z where the position box excludes 0 in z,
-                          // else S_x where it excludes 0 in x, else S_y (co-altitude
-                          // pairs, e.g. a ring); the credit's side follows the key, and
-                          // a candidate whose path angle offset goes toward a converging
-                          // obstacle that blocks the way-point direction breaks it
-  kAltitudeOrderNearest,  // the same, the rule on the nearest of those obstacles only
-  kFaceValue,             // no rule; no vertical change is credited reciprocally (each
-                          // agent's climb or descent counts at face value, as if the
-                          // obstacle kept its vertical velocity)
-};
 // How the free-heading resolution chooses when every candidate conflicts.
 enum class BlockedChoice {
   kLeastIntrusion,     // the largest margin with the grown safe radius
@@ -209,17 +190,6 @@ struct AvoidanceConfig {
   double passing_rule_angle_rad = 0.0;
   double passing_rule_margin_m = 1e6;
   BlockedChoice blocked_choice = BlockedChoice::kLeastIntrusion;
-  // VerticalConvention::kAltitudeOrder: a free candidate that breaks it costs
-  // vertical_convention_cost_rad more; when every candidate conflicts it
-  // loses vertical_convention_margin_m of its margin (1e6: every candidate
-  // that keeps the convention wins over it). What counts is the candidate's
-  // path angle offset from the way-point direction (a climb or descent
-  // already flown is no change of side). Off in every preset: no form tried
-  // collided less than the default over seeds 1001..1100 and 2001..2100
-  // (docs/results_notes.md, issue 12's seventh round).
-  VerticalConvention vertical_convention = VerticalConvention::kNone;
-  double vertical_convention_cost_rad = 0.5;
-  double vertical_convention_margin_m = 1e6;
   // The free-heading cones' safe radius grows with the velocity box's radius
   // for at most this long (s), then stays: 0 = over the whole cone horizon
   // (every member of the boxes covered). Not an enclosure beyond the limit.
@@ -306,7 +276,6 @@ const char* ToString(WaypointCapture w);
 const char* ToString(TurnModel t);
 const char* ToString(PassingRule p);
 const char* ToString(BlockedChoice b);
-const char* ToString(VerticalConvention v);
 const char* ToString(EstimatorFrame f);
 const char* ToString(ConeUncertainty u);
 

@@ -22,19 +22,11 @@ Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& 
   // Vertically the pair has no shared rule like "both to the right": a
   // climb is credited reciprocally only away from the obstacle's side
   // (which the obstacle sees mirrored), a climb toward it at face value.
-  // With a vertical convention the side is the pair's order (vertical_side).
-  const double side = o.vertical_side != 0.0 ? o.vertical_side : o.position_m.z();
-  if (o.vertical_face_value || change.z() * side >= 0.0) v_eff.z() = candidate_velocity_mps.z();
+  if (change.z() * o.position_m.z() >= 0.0) v_eff.z() = candidate_velocity_mps.z();
   return v_eff;
 }
 
 }  // namespace
-
-double VerticalSide(const Eigen::Vector3d& s, const Eigen::Vector3d& h) {
-  if (std::fabs(s.z()) > h.z()) return s.z() > 0.0 ? 1.0 : -1.0;
-  if (std::fabs(s.x()) > h.x()) return s.x() > 0.0 ? 1.0 : -1.0;
-  return s.y() >= 0.0 ? 1.0 : -1.0;
-}
 
 std::vector<CandidateOffset> MakeCandidateGrid(const AvoidanceConfig& config) {
   const double hs = config.heading_step_rad > 0.0 ? config.heading_step_rad : kPi;
@@ -483,34 +475,6 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     return false;
   };
 
-  // VerticalConvention::kAltitudeOrder: the obstacles blocking the preferred
-  // direction that converge at the current velocity. A candidate breaks the
-  // convention if its path angle offset from the preferred direction (the
-  // avoidance's vertical part) goes toward one of them in the pair's order.
-  // kAltitudeOrderNearest: only the nearest of them.
-  std::vector<std::size_t> vruled;
-  if (config.vertical_convention == VerticalConvention::kAltitudeOrder ||
-      config.vertical_convention == VerticalConvention::kAltitudeOrderNearest) {
-    for (std::size_t i : r.blocking) {
-      const ConeObstacle& o = obstacles[i];
-      if (o.vertical_side != 0.0 && o.position_m.dot(o.velocity_mps - own_velocity_mps) < 0.0) vruled.push_back(i);
-    }
-    if (config.vertical_convention == VerticalConvention::kAltitudeOrderNearest && vruled.size() > 1) {
-      const auto nearer = [&](std::size_t a, std::size_t b) {
-        const double da = obstacles[a].position_m.squaredNorm(), db = obstacles[b].position_m.squaredNorm();
-        return da != db ? da < db : a < b;
-      };
-      const std::size_t nearest = *std::min_element(vruled.begin(), vruled.end(), nearer);
-      vruled.assign(1, nearest);
-    }
-  }
-  const auto breaks_vertical = [&](double elevation_offset_rad) {
-    for (std::size_t i : vruled) {
-      if (elevation_offset_rad * obstacles[i].vertical_side > 0.0) return true;
-    }
-    return false;
-  };
-
   // Nearest first, so a blocked candidate is usually found at once.
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
@@ -631,9 +595,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     bool complete = false;
     double yaw_rad = 0.0, path_angle_rad = 0.0, cost = 0.0, lag_s = 0.0;
     double margin_bound_m = std::numeric_limits<double>::infinity();
-    bool breaks_rule = false;      // breaks the passing convention
-    bool breaks_vertical = false;  // breaks the vertical convention
-    double penalty_m = 0.0;        // the conventions' margin penalty (blocked case)
+    bool breaks_rule = false;  // breaks the passing convention
     Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   };
   std::vector<Evaluated> cand;  // in grid order
@@ -651,15 +613,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const Trig& te = trig(el_trig, c.elevation_slot, e.path_angle_rad);
     e.velocity_mps = speed_mps * Eigen::Vector3d(te.cos * ty.cos, te.cos * ty.sin, te.sin);
     e.breaks_rule = !ruled.empty() && breaks_rule(e.velocity_mps);
-    if (e.breaks_rule) {
-      e.cost += config.passing_rule_cost_rad;
-      e.penalty_m += config.passing_rule_margin_m;
-    }
-    e.breaks_vertical = !vruled.empty() && breaks_vertical(c.elevation_rad);
-    if (e.breaks_vertical) {
-      e.cost += config.vertical_convention_cost_rad;
-      e.penalty_m += config.vertical_convention_margin_m;
-    }
+    if (e.breaks_rule) e.cost += config.passing_rule_cost_rad;
     return e;
   };
   const auto pref_cost_of = [&](const CandidateOffset& c) {
@@ -724,7 +678,6 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     r.yaw_rad = cand[best].yaw_rad;
     r.path_angle_rad = cand[best].path_angle_rad;
     r.worst_margin_m = cand[best].margin_bound_m;
-    r.breaks_vertical = cand[best].breaks_vertical;
     return r;
   }
 
@@ -737,8 +690,8 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   r.blocked = true;
   // Every margin is then an intrusion: a candidate that breaks the passing
   // convention loses passing_rule_margin_m of its margin (with the default,
-  // 1e6 m, it loses to every candidate that keeps the convention), one that
-  // breaks the vertical convention vertical_convention_margin_m (penalty_m).
+  // 1e6 m, it loses to every candidate that keeps the convention).
+  const double rule_penalty_m = config.passing_rule_margin_m;
   std::vector<ConeObstacle> ungrown;
   if (config.blocked_choice == BlockedChoice::kMidpointClearance) {
     // The margins without the velocity box's growth: scan 1's are no bounds
@@ -791,7 +744,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       }
     }
   }
-  const auto score_of = [&](const Evaluated& e) { return e.margin_bound_m - e.penalty_m; };
+  const auto score_of = [&](const Evaluated& e) { return e.margin_bound_m - (e.breaks_rule ? rule_penalty_m : 0.0); };
   // The candidate's exact margin, unless it `loses` first (then an upper
   // bound of it); either kept in the candidate. The obstacle that ended the
   // last such evaluation goes first: the minimum does not depend on the
@@ -829,7 +782,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   double best_score = score_of(*seed);
   for (Evaluated* e : all) {
     if (score_of(*e) <= best_score) continue;
-    const double cut = best_score, pen = e->penalty_m;
+    const double cut = best_score, pen = e->breaks_rule ? rule_penalty_m : 0.0;
     settle(*e, [cut, pen](double v) { return v - pen <= cut; });
     if (e->complete) best_score = score_of(*e);
   }
@@ -843,7 +796,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   });
   const Evaluated* winner = nullptr;
   for (Evaluated* e : contenders) {
-    const double pen = e->penalty_m;
+    const double pen = e->breaks_rule ? rule_penalty_m : 0.0;
     settle(*e, [cut, pen](double v) { return v - pen < cut; });
     if (e->complete) {
       winner = e;
@@ -854,7 +807,6 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
   r.yaw_rad = winner->yaw_rad;
   r.path_angle_rad = winner->path_angle_rad;
   r.worst_margin_m = winner->margin_bound_m;
-  r.breaks_vertical = winner->breaks_vertical;
   return r;
 }
 

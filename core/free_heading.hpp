@@ -35,11 +35,7 @@
 // way-point direction (PassingRule: the pair's relative motion circling
 // counter-clockwise, which both agents compute alike), and, when every
 // candidate is blocked, margins without the velocity box's growth
-// (BlockedChoice::kMidpointClearance), and a vertical convention
-// (VerticalConvention, issue 12's seventh round: the pair's order by a key
-// odd in S decides which agent may climb and which descend against a
-// converging obstacle that blocks the way-point direction; the reciprocal
-// credit of a vertical change takes its side from the same order).
+// (BlockedChoice::kMidpointClearance).
 // Units: m, s, rad; ENU, agent-centred positions; yaw counter-clockwise.
 #pragma once
 
@@ -70,20 +66,7 @@ struct ConeObstacle {
   bool box = false;
   Eigen::Vector3d position_half_m = Eigen::Vector3d::Zero();    // rad [S], per axis
   Eigen::Vector3d velocity_half_mps = Eigen::Vector3d::Zero();  // rad [v_b], per axis
-  // VerticalConvention::kAltitudeOrder: +1 if the obstacle ranks above the
-  // agent in the pair's order, -1 below (the obstacle computes the opposite);
-  // 0: no convention, the reciprocal credit of a vertical change takes the
-  // side from the sign of position_m.z().
-  double vertical_side = 0.0;
-  // VerticalConvention::kFaceValue: no vertical change is credited
-  // reciprocally against this obstacle.
-  bool vertical_face_value = false;
 };
-// The pair's order of VerticalConvention::kAltitudeOrder from the box [S]
-// (midpoint s, per-axis radii h): the sign of s_z if |s_z| > h_z, else of
-// s_x if |s_x| > h_x, else of s_y (+1 at s_y = 0). Odd in S wherever the
-// deciding component's box excludes 0, so both agents of a pair agree.
-double VerticalSide(const Eigen::Vector3d& s, const Eigen::Vector3d& h);
 
 // One candidate: offsets from the preferred direction, in preference order.
 // The slots number the grid's distinct heading and path-angle offsets
@@ -139,10 +122,9 @@ struct TurnLimits {
 };
 
 struct FreeHeadingResult {
-  bool preferred_free = true;    // the preferred direction conflicts with none
-  bool blocked = false;          // no candidate is free: the largest margin won
-  bool breaks_vertical = false;  // the chosen breaks VerticalConvention::kAltitudeOrder
-  double yaw_rad = 0.0;          // chosen direction
+  bool preferred_free = true;  // the preferred direction conflicts with none
+  bool blocked = false;        // no candidate is free: the largest margin won
+  double yaw_rad = 0.0;        // chosen direction
   double path_angle_rad = 0.0;
   double worst_margin_m = std::numeric_limits<double>::infinity();  // of the chosen (ConflictMargin)
   std::vector<std::size_t> blocking;  // obstacles (indices) in conflict with the preferred

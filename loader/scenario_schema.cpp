@@ -83,11 +83,6 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Real("passing_rule_margin_m", &S::passing_rule_margin_m, Range::kNonNegative),
       Choice("blocked_choice", &S::blocked_choice,
              {core::BlockedChoice::kLeastIntrusion, core::BlockedChoice::kMidpointClearance}),
-      Choice("vertical_convention", &S::vertical_convention,
-             {core::VerticalConvention::kNone, core::VerticalConvention::kAltitudeOrder,
-              core::VerticalConvention::kAltitudeOrderNearest, core::VerticalConvention::kFaceValue}),
-      Real("vertical_convention_cost_rad", &S::vertical_convention_cost_rad, Range::kNonNegative),
-      Real("vertical_convention_margin_m", &S::vertical_convention_margin_m, Range::kNonNegative),
       Real("cone_growth_limit_s", &S::cone_growth_limit_s, Range::kNonNegative),  // 0 = none
       Choice("cone_uncertainty", &S::cone_uncertainty, {core::ConeUncertainty::kSphere, core::ConeUncertainty::kBox}),
       Real("orca_horizon_s", &S::orca_horizon_s, Range::kPositive),

@@ -602,68 +602,6 @@ TEST(ChooseFreeHeading, PassingRuleMakesBothAgentsOfAHeadOnPairTurnRight) {
   }
 }
 
-TEST(VerticalSide, IsOddInTheRelativePositionWhereTheDecidingComponentIsClearOfTheBox) {
-  const Eigen::Vector3d h(1.0, 1.5, 0.5);
-  Rng rng(7);
-  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * rng.Uniform(); };
-  for (int i = 0; i < 1000; ++i) {
-    const Eigen::Vector3d s(uniform(-50, 50), uniform(-50, 50), uniform(-3, 3));
-    const bool clear = std::fabs(s.z()) > h.z() || std::fabs(s.x()) > h.x() || std::fabs(s.y()) > 0.0;
-    if (!clear) continue;
-    EXPECT_EQ(VerticalSide(s, h), -VerticalSide(-s, h)) << s.transpose();
-  }
-  EXPECT_EQ(VerticalSide({3, -40, 2}, h), 1.0);    // above: z decides
-  EXPECT_EQ(VerticalSide({3, -40, 0.2}, h), 1.0);  // co-altitude: x decides
-  EXPECT_EQ(VerticalSide({-3, 40, 0.2}, h), -1.0);
-  EXPECT_EQ(VerticalSide({0.5, 40, 0.2}, h), 1.0);  // then y
-}
-
-TEST(ChooseFreeHeading, VerticalConventionMakesACoAltitudePairSplitVertically) {
-  // A flies east, B west, at the same altitude, vertical changes cheaper
-  // than lateral ones. Without a convention the candidate order (climbing
-  // before descending) makes both climb: the two changes cancel in the
-  // relative frame. With VerticalConvention::kAltitudeOrder the pair's order
-  // (here by x: B ranks above A, A below B) makes A keep from climbing and B
-  // from descending, in the free scan (far) and when every candidate is
-  // blocked (near, a wide velocity box), and the pair's vertical velocities
-  // separate it.
-  const Eigen::Vector3d h(1.0, 1.0, 1.0);
-  for (const bool near : {false, true}) {
-    const double range = near ? 45.0 : 150.0;
-    for (const bool convention : {false, true}) {
-      ConeObstacle b = Obstacle({range, 0, 0}, -kEast);
-      ConeObstacle a = Obstacle({-range, 0, 0}, kEast);
-      for (ConeObstacle* o : {&a, &b}) {
-        o->share = 0.5;
-        o->velocity_radius_mps = near ? 7.5 : 0.0;
-        if (convention) o->vertical_side = VerticalSide(o->position_m, h);
-      }
-      AvoidanceConfig c;
-      c.vertical_cost_weight = 0.25;
-      if (convention) c.vertical_convention = VerticalConvention::kAltitudeOrder;
-      const auto g = MakeCandidateGrid(c);
-      const auto ra = ChooseFreeHeading({b}, g, kEast, 18, 0.0, 0.0, c);
-      const auto rb = ChooseFreeHeading({a}, g, -kEast, 18, kPi, 0.0, c);
-      ASSERT_FALSE(ra.preferred_free);
-      ASSERT_FALSE(rb.preferred_free);
-      EXPECT_EQ(ra.blocked, near) << "near " << near << " convention " << convention;
-      EXPECT_EQ(rb.blocked, near) << "near " << near << " convention " << convention;
-      const double dvz = 18.0 * (std::sin(rb.path_angle_rad) - std::sin(ra.path_angle_rad));
-      if (convention) {
-        EXPECT_FALSE(ra.breaks_vertical);
-        EXPECT_FALSE(rb.breaks_vertical);
-        EXPECT_LE(ra.path_angle_rad, 0.0) << "near " << near;
-        EXPECT_GE(rb.path_angle_rad, 0.0) << "near " << near;
-        EXPECT_GT(dvz, 1.0) << "near " << near << ": B (above in the order) rises relative to A";
-      } else if (!near) {
-        EXPECT_GT(ra.path_angle_rad, 0.0) << "without the convention both climb";
-        EXPECT_GT(rb.path_angle_rad, 0.0);
-        EXPECT_NEAR(dvz, 0.0, 1e-9);
-      }
-    }
-  }
-}
-
 TEST(ChooseFreeHeading, MidpointClearanceTakesTheLargestMarginWithoutTheVelocityBoxGrowth) {
   // The fully blocked shell of FullyBlockedSetTakesTheLargestMargin, the
   // velocity boxes of its obstacles 0-5 m/s wide: with

@@ -54,7 +54,7 @@ constexpr std::size_t MemberCount() {
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
 static_assert(MemberCount<core::EstimatorConfig>() == 6, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 31, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 28, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 static_assert(MemberCount<core::ProcessNoiseConfig>() == 2, "compare the new ProcessNoiseConfig member below");
@@ -99,9 +99,6 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.passing_rule_angle_rad, b.avoidance.passing_rule_angle_rad);
   EXPECT_EQ(a.avoidance.passing_rule_margin_m, b.avoidance.passing_rule_margin_m);
   EXPECT_EQ(a.avoidance.blocked_choice, b.avoidance.blocked_choice);
-  EXPECT_EQ(a.avoidance.vertical_convention, b.avoidance.vertical_convention);
-  EXPECT_EQ(a.avoidance.vertical_convention_cost_rad, b.avoidance.vertical_convention_cost_rad);
-  EXPECT_EQ(a.avoidance.vertical_convention_margin_m, b.avoidance.vertical_convention_margin_m);
   EXPECT_EQ(a.avoidance.cone_growth_limit_s, b.avoidance.cone_growth_limit_s);
   EXPECT_EQ(a.avoidance.cone_uncertainty, b.avoidance.cone_uncertainty);
   EXPECT_EQ(a.avoidance.orca_horizon_s, b.avoidance.orca_horizon_s);
@@ -241,9 +238,6 @@ Scenario Awkward() {
   a.avoidance.head_on_fraction = 0.0;
   a.avoidance.tau_horizon_s = 1e-3;
   a.avoidance.cone_growth_limit_s = 2.5;
-  a.avoidance.vertical_convention = core::VerticalConvention::kAltitudeOrder;
-  a.avoidance.vertical_convention_cost_rad = 1.0 / 3.0;
-  a.avoidance.vertical_convention_margin_m = 2.5e-7;
   a.avoidance.cone_uncertainty = core::ConeUncertainty::kSphere;
   a.avoidance.miss_form = core::MissForm::kCrossProduct;
   a.avoidance.negative_tau = core::NegativeTau::kClip;
