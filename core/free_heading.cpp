@@ -14,16 +14,21 @@ constexpr double kPi = 3.14159265358979323846;
 // there remainder returns it unchanged, so the value is the same.
 inline double Wrap(double a) { return a > -kPi && a <= kPi ? a : WrapAngle(a); }
 
-Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+// The obstacle's share and the height of its position (mid [S]) decide.
+Eigen::Vector3d EffectiveVelocity(double obstacle_share, double position_z_m, const Eigen::Vector3d& own_velocity_mps,
                                   const Eigen::Vector3d& candidate_velocity_mps) {
-  const double share = o.share > 1e-6 ? o.share : 1e-6;
+  const double share = obstacle_share > 1e-6 ? obstacle_share : 1e-6;
   const Eigen::Vector3d change = candidate_velocity_mps - own_velocity_mps;
   Eigen::Vector3d v_eff = own_velocity_mps + change / share;
   // Vertically the pair has no shared rule like "both to the right": a
   // climb is credited reciprocally only away from the obstacle's side
   // (which the obstacle sees mirrored), a climb toward it at face value.
-  if (change.z() * o.position_m.z() >= 0.0) v_eff.z() = candidate_velocity_mps.z();
+  if (change.z() * position_z_m >= 0.0) v_eff.z() = candidate_velocity_mps.z();
   return v_eff;
+}
+Eigen::Vector3d EffectiveVelocity(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                                  const Eigen::Vector3d& candidate_velocity_mps) {
+  return EffectiveVelocity(o.share, o.position_m.z(), own_velocity_mps, candidate_velocity_mps);
 }
 
 }  // namespace
@@ -128,20 +133,50 @@ struct MarginSetup {
   Eigen::Vector3d hv = Eigen::Vector3d::Zero();                   // rad [v_b] per axis (box)
 };
 
-MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+// The parts of a cone that flying the current velocity for a while moves
+// or grows (AfterLag): the set-ups below take them apart from the cone, so
+// that a margin after the turn lag needs no copy of the whole cone.
+struct ConePlace {
+  Eigen::Vector3d position_m;
+  double position_radius_m;
+  Eigen::Vector3d position_half_m;
+  double growth_limit_s;
+};
+ConePlace PlaceOf(const ConeObstacle& o) {
+  return {o.position_m, o.position_radius_m, o.position_half_m, o.growth_limit_s};
+}
+// AfterLag's arithmetic on those parts alone.
+ConePlace PlaceAfterLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps, double lag_s) {
+  ConePlace p;
+  p.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag_s;
+  if (o.growth_limit_s < std::numeric_limits<double>::infinity()) {
+    const double grown = std::clamp(lag_s, 0.0, std::max(0.0, o.growth_limit_s));
+    p.position_radius_m = o.position_radius_m + o.velocity_radius_mps * grown;
+    p.position_half_m = o.position_half_m + o.velocity_half_mps * grown;
+    p.growth_limit_s = o.growth_limit_s - grown;
+  } else {
+    p.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag_s;
+    p.position_half_m = o.position_half_m + o.velocity_half_mps * lag_s;
+    p.growth_limit_s = o.growth_limit_s;
+  }
+  return p;
+}
+
+// The margin's set-up of cone `o` placed at `at`.
+MarginSetup SetUpMargin(const ConeObstacle& o, const ConePlace& at, const Eigen::Vector3d& own_velocity_mps,
                         const Eigen::Vector3d& candidate_velocity_mps) {
-  const Eigen::Vector3d v_eff = EffectiveVelocity(o, own_velocity_mps, candidate_velocity_mps);
+  const Eigen::Vector3d v_eff = EffectiveVelocity(o.share, at.position_m.z(), own_velocity_mps, candidate_velocity_mps);
   MarginSetup m;
   m.u = o.velocity_mps - v_eff;
-  m.s = o.position_m;
-  m.r0 = o.safe_radius_m + o.position_radius_m;
+  m.s = at.position_m;
+  m.r0 = o.safe_radius_m + at.position_radius_m;
   m.a = o.velocity_radius_mps;
   if (o.box) {
     m.box = true;
     m.r0 = o.safe_radius_m;
-    m.hs = o.position_half_m;
+    m.hs = at.position_half_m;
     m.hv = o.velocity_half_mps;
-    m.growth_limit = o.growth_limit_s;
+    m.growth_limit = at.growth_limit_s;
     return m;
   }
   // f(t) = |s + u t| - (r0 + a t) is convex: its minimum over [0, T] is at
@@ -150,7 +185,7 @@ MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_veloci
   // x = a d / sqrt(|u|^2 (|u|^2 - a^2)). If |u| <= a, f never rises: t = T.
   const double uu = m.u.squaredNorm();
   const double a = m.a;
-  m.growth_limit = o.growth_limit_s;
+  m.growth_limit = at.growth_limit_s;
   m.t_min = std::numeric_limits<double>::infinity();
   if (m.growth_limit < std::numeric_limits<double>::infinity() && uu > 1e-18) m.t_closest = -m.s.dot(m.u) / uu;
   if (uu > a * a && uu > 1e-18) {
@@ -160,6 +195,15 @@ MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_veloci
     m.t_min = tc + a * d / std::sqrt(uu * (uu - a * a));
   }
   return m;
+}
+MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
+                        const Eigen::Vector3d& candidate_velocity_mps) {
+  return SetUpMargin(o, PlaceOf(o), own_velocity_mps, candidate_velocity_mps);
+}
+// SetUpMargin of AfterLag(o, own_velocity_mps, lag_s), the same bits.
+MarginSetup SetUpAfterLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps, double lag_s,
+                          const Eigen::Vector3d& candidate_velocity_mps) {
+  return SetUpMargin(o, PlaceAfterLag(o, own_velocity_mps, lag_s), own_velocity_mps, candidate_velocity_mps);
 }
 
 // Ascending order of a few times (an insertion sort: std::sort on these
@@ -347,24 +391,6 @@ double MarginOver(const MarginSetup& m, double horizon_s) {
   return std::min((m.s + m.u * t1).norm() - (m.r0 + m.a * t1), (m.s + m.u * t2).norm() - (m.r0 + m.a * L));
 }
 
-// The obstacle as the agent sees it after flying its current velocity for
-// lag_s: moved, its position box grown by the velocity box over the lag
-// (up to the growth limit), the rest of the limit left.
-ConeObstacle AfterLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps, double lag_s) {
-  ConeObstacle later = o;
-  later.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag_s;
-  if (o.growth_limit_s < std::numeric_limits<double>::infinity()) {
-    const double grown = std::clamp(lag_s, 0.0, std::max(0.0, o.growth_limit_s));
-    later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * grown;
-    later.position_half_m = o.position_half_m + o.velocity_half_mps * grown;
-    later.growth_limit_s = o.growth_limit_s - grown;
-  } else {
-    later.position_radius_m = o.position_radius_m + o.velocity_radius_mps * lag_s;
-    later.position_half_m = o.position_half_m + o.velocity_half_mps * lag_s;
-  }
-  return later;
-}
-
 }  // namespace
 
 double ConflictMargin(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps,
@@ -378,8 +404,7 @@ double ConflictMarginWithLag(const ConeObstacle& o, const Eigen::Vector3d& own_v
   const double lag = std::min(lag_s, horizon_s);
   const double m1 = ConflictMargin(o, own_velocity_mps, own_velocity_mps, lag);
   if (lag >= horizon_s) return m1;
-  const ConeObstacle later = AfterLag(o, own_velocity_mps, lag);
-  return std::min(m1, ConflictMargin(later, own_velocity_mps, candidate_velocity_mps, horizon_s - lag));
+  return std::min(m1, MarginOver(SetUpAfterLag(o, own_velocity_mps, lag, candidate_velocity_mps), horizon_s - lag));
 }
 
 FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
@@ -440,7 +465,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const double lag = std::min(lag_s, horizon);
     const double m1 = lag >= before_at[i] ? before_min[i] : BoxMarginAt(before[i], lag);
     if (lag >= horizon) return m1;
-    return std::min(m1, ConflictMargin(AfterLag(o, own_velocity_mps, lag), own_velocity_mps, v, horizon - lag));
+    return std::min(m1, MarginOver(SetUpAfterLag(o, own_velocity_mps, lag, v), horizon - lag));
   };
   double preferred_margin = kInf;
   for (std::size_t i = 0; i < n; ++i) {
@@ -509,7 +534,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     const double lag = std::min(lag_s, horizon);
     const double m1 = MarginOver(before_sphere[i], lag);
     if (lag >= horizon) return m1;
-    return std::min(m1, ConflictMargin(AfterLag(o, own_velocity_mps, lag), own_velocity_mps, v, horizon - lag));
+    return std::min(m1, MarginOver(SetUpAfterLag(o, own_velocity_mps, lag, v), horizon - lag));
   };
   // The slack that keeps the bound below the box margin through rounding.
   constexpr double kBoundSlack = 1e-6;
@@ -547,8 +572,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
         partial = lag < horizon;
         return m1;
       }
-      const ConeObstacle later = AfterLag(o, own_velocity_mps, lag);
-      const double m2 = BoxMarginOver(SetUpMargin(later, own_velocity_mps, v), horizon - lag, loses, stopped);
+      const double m2 = BoxMarginOver(SetUpAfterLag(o, own_velocity_mps, lag, v), horizon - lag, loses, stopped);
       partial = stopped;
       return std::min(m1, m2);
     }
@@ -560,8 +584,7 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       partial = true;
       return m1;
     }
-    const ConeObstacle later = AfterLag(o, own_velocity_mps, lag);
-    return std::min(m1, ConflictMargin(later, own_velocity_mps, v, horizon - lag));
+    return std::min(m1, MarginOver(SetUpAfterLag(o, own_velocity_mps, lag, v), horizon - lag));
   };
   const auto blocks = [](double m) { return m <= 0.0; };
   bool partial = false;
