@@ -40,8 +40,9 @@
          each other and then exchange nothing), and a process refuses a
          multi-host profile that is not UDP only. The default profile
          (multicast discovery) is UDP only too: shared memory cost every
-         process 2.4 MB more resident memory at 8 agents and 3.4 MB at 16,
-         growing with each peer's segment it maps, for no measured speed
+         process 2.4 MB more resident memory at 8 agents, 3.4 MB at 16 and
+         5.2 MB at 32, growing with each peer's segment it maps (issue 11's
+         25 MB), for 1.5-2.4 % more steps/s at 8-16 agents and 7 % at 32
          (docs/PERFORMANCE.md section 13). maxInitialPeersRange: a peer
          given without a port is tried on the discovery ports of the first 32
          participants of the domain on that host. -->
