@@ -45,8 +45,9 @@ struct RunDistributedArgs {
   // --local-discovery-server-from N: from N agent processes on, a run given
   // neither --peers nor --discovery-server (nor --secure, nor a loss test)
   // starts a Fast DDS Discovery Server on 127.0.0.1 and discovers through it
-  // (UDP only): multicast discovery with shared memory fails at 128 agents
-  // and is slower from 32 (docs/PERFORMANCE.md). 0: never.
+  // (UDP only): multicast discovery is slower from 32 agents on, and with
+  // the shared memory of earlier profiles it failed at 128
+  // (docs/PERFORMANCE.md). 0: never.
   std::uint32_t local_discovery_server_from = 32;
   // Monte Carlo (uavsim montecarlo): the same processes serve `runs` runs,
   // seeds seed, seed+1, ..., perturbed if `perturb`.
