@@ -109,6 +109,7 @@ class Interval {
   friend Interval Sqr(const Interval& x);
   friend Interval Sqrt(const Interval& x);
   friend Interval Scale(double k, const Interval& x);
+  friend Interval Widen(const Interval& x, double radius);
   [[noreturn]] static void ThrowNaNPoint();
   [[noreturn]] static void ThrowBadBounds(double lo, double hi);
   [[noreturn]] static void ThrowMidOfEmpty();
@@ -200,6 +201,15 @@ inline Interval Scale(double k, const Interval& x) {
   if (k == 0.0 || (x.lo() == 0.0 && x.hi() == 0.0)) return Interval(0.0);
   if (k < 0.0) return Interval::FromRounded(r::MulDown(k, x.hi()), r::MulUp(k, x.lo()));
   return Interval::FromRounded(r::MulDown(k, x.lo()), r::MulUp(k, x.hi()));
+}
+
+// x + Interval::Around(0.0, radius), without forming the middle interval
+// (the same bits: 0 - radius is what Around's lower bound rounds to).
+inline Interval Widen(const Interval& x, double radius) {
+  namespace r = interval_rounding;
+  if (!(radius >= 0.0)) return x + Interval::Around(0.0, radius);  // Around refuses it
+  if (x.IsEmpty()) return Interval::Empty();
+  return Interval::FromRounded(r::AddDown(x.lo(), 0.0 - radius), r::AddUp(x.hi(), 0.0 + radius));
 }
 
 // Division. If b contains zero the result is the hull of the true quotient

@@ -106,8 +106,7 @@ std::optional<IVec3> VelocityEstimator::UpdateObservedAccel(std::size_t window, 
     const double span = static_cast<double>(m);
     const IVec3 mean = (newest - oldest) / Interval(span * dt_s_);
     const double k = dt_s_ * (span + 1.0) * 0.5;
-    return IVec3{mean.x + Interval::Around(0.0, a.x() * k), mean.y + Interval::Around(0.0, a.y() * k),
-                 mean.z + Interval::Around(0.0, a.z() * k)};
+    return IVec3{Widen(mean.x, a.x() * k), Widen(mean.y, a.y() * k), Widen(mean.z, a.z() * k)};
   };
   IVec3 estimate = window_box(std::min(window, history_.size() - 1));
   if (longest > window) {
@@ -118,9 +117,8 @@ std::optional<IVec3> VelocityEstimator::UpdateObservedAccel(std::size_t window, 
     if (!all.IsEmpty()) estimate = all;
   }
   if (last_) {
-    const IVec3 propagated{last_->x + Interval::Around(0.0, a.x() * dt_s_),
-                           last_->y + Interval::Around(0.0, a.y() * dt_s_),
-                           last_->z + Interval::Around(0.0, a.z() * dt_s_)};
+    const IVec3 propagated{Widen(last_->x, a.x() * dt_s_), Widen(last_->y, a.y() * dt_s_),
+                           Widen(last_->z, a.z() * dt_s_)};
     const IVec3 both = Intersect(estimate, propagated);
     if (!both.IsEmpty()) estimate = both;
   }

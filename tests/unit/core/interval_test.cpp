@@ -416,6 +416,22 @@ TEST(IntervalProperty, ScaleMatchesThePointProductBitForBit) {
   EXPECT_THROW(Scale(std::nan(""), Interval(1.0)), std::invalid_argument);
 }
 
+// Widen(x, r) is x + Interval::Around(0, r) bit for bit (radii 0, tiny,
+// ordinary, huge and infinite; empty and edge intervals), and refuses what
+// Around refuses.
+TEST(IntervalProperty, WidenMatchesAddingAroundZeroBitForBit) {
+  Gen g(18);
+  const double radii[] = {0.0, std::numeric_limits<double>::denorm_min(), 1e-300, 1e300, kInf};
+  for (int i = 0; i < 200000; ++i) {
+    const Interval X = Pick(g, 2) == 0 ? RandomInterval(g) : EdgeInterval(g);
+    const Interval Xe = Pick(g, 50) == 0 ? Interval::Empty() : X;
+    const double r = Pick(g, 8) == 0 ? radii[Pick(g, 5)] : std::fabs(RandomInterval(g).hi());
+    ASSERT_TRUE(SameInterval(Widen(Xe, r), Xe + Interval::Around(0.0, r))) << "r=" << r << " X=" << Xe.ToString();
+  }
+  EXPECT_THROW(Widen(Interval(1.0), -1.0), std::invalid_argument);
+  EXPECT_THROW(Widen(Interval(1.0), std::nan("")), std::invalid_argument);
+}
+
 TEST(IntervalHand, Arithmetic) {
   EXPECT_TRUE(Tight(Interval(1, 2) + Interval(3, 4), 4, 6));
   EXPECT_TRUE(Tight(Interval(1, 2) - Interval(3, 4), -3, -1));
