@@ -134,8 +134,8 @@ struct MarginSetup {
 };
 
 // The parts of a cone that flying the current velocity for a while moves
-// or grows (AfterLag): the set-ups below take them apart from the cone, so
-// that a margin after the turn lag needs no copy of the whole cone.
+// or grows: the set-ups below take them apart from the cone, so that a
+// margin after the turn lag needs no copy of the whole cone.
 struct ConePlace {
   Eigen::Vector3d position_m;
   double position_radius_m;
@@ -145,7 +145,9 @@ struct ConePlace {
 ConePlace PlaceOf(const ConeObstacle& o) {
   return {o.position_m, o.position_radius_m, o.position_half_m, o.growth_limit_s};
 }
-// AfterLag's arithmetic on those parts alone.
+// The obstacle as the agent sees it after flying its current velocity for
+// lag_s: moved, its position box grown by the velocity box over the lag
+// (up to the growth limit), the rest of the limit left.
 ConePlace PlaceAfterLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps, double lag_s) {
   ConePlace p;
   p.position_m = o.position_m + (o.velocity_mps - own_velocity_mps) * lag_s;
@@ -200,7 +202,8 @@ MarginSetup SetUpMargin(const ConeObstacle& o, const Eigen::Vector3d& own_veloci
                         const Eigen::Vector3d& candidate_velocity_mps) {
   return SetUpMargin(o, PlaceOf(o), own_velocity_mps, candidate_velocity_mps);
 }
-// SetUpMargin of AfterLag(o, own_velocity_mps, lag_s), the same bits.
+// SetUpMargin of the cone placed where it is after flying the current
+// velocity for lag_s (PlaceAfterLag).
 MarginSetup SetUpAfterLag(const ConeObstacle& o, const Eigen::Vector3d& own_velocity_mps, double lag_s,
                           const Eigen::Vector3d& candidate_velocity_mps) {
   return SetUpMargin(o, PlaceAfterLag(o, own_velocity_mps, lag_s), own_velocity_mps, candidate_velocity_mps);
