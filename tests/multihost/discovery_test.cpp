@@ -98,6 +98,21 @@ TEST_F(Discovery, DefaultModeChangesNothing) {
   EXPECT_TRUE(qos == before);
 }
 
+// The default profile is UDPv4 only, like the multi-host ones: shared
+// memory cost each process 2.4-5.2 MB of resident memory (issue 11's 25 MB,
+// docs/PERFORMANCE.md section 13), and multicast discovery still finds
+// every DDS participant on the network.
+TEST_F(Discovery, DefaultProfileIsUdpOnlyWithoutSharedMemory) {
+  NodeOptions o;
+  const DomainParticipantQos qos = QosFor(o);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+  EXPECT_NE(
+      dynamic_cast<const eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(qos.transport().user_transports[0].get()),
+      nullptr);
+  EXPECT_TRUE(qos.wire_protocol().builtin.initialPeersList.empty());  // multicast discovery, as before
+}
+
 TEST_F(Discovery, InitialPeersExpandToTheDomainsDiscoveryPorts) {
   NodeOptions o;
   o.peers = "10.231.1.2,localhost:7777";
