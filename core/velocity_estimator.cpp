@@ -47,52 +47,14 @@ std::optional<IVec3> VelocityEstimator::Update(const IVec3& s, const Eigen::Vect
   const std::size_t window = static_cast<std::size_t>(config_.window_samples);
   const std::size_t longest =
       std::max(window, config_.max_window_samples > 0 ? static_cast<std::size_t>(config_.max_window_samples) : window);
-  const bool observed = config_.observed_accel_factor > 0.0;
   if (history_.size() < 2) return std::nullopt;
-  if (observed) return UpdateObservedAccel(window, longest, ground, own_velocity_mps);
-  const double a = config_.rel_accel_bound_mps2;
-  // Positions advance with a velocity held over each step, so the difference
-  // over m steps is the mean of the m held velocities; the newest one differs
-  // from that mean by at most a dt (m + 1) / 2.
-  const auto window_box = [&](std::size_t m) {
-    const IVec3& newest = history_.back();
-    const IVec3& oldest = history_[history_.size() - 1 - m];
-    const double span = static_cast<double>(m);
-    const IVec3 mean = (newest - oldest) / Interval(span * dt_s_);
-    const Interval grow_mean = Interval::Around(0.0, a * dt_s_ * (span + 1.0) * 0.5);
-    return IVec3{mean.x + grow_mean, mean.y + grow_mean, mean.z + grow_mean};
-  };
-  IVec3 estimate = window_box(std::min(window, history_.size() - 1));
-  if (longest > window) {
-    // Every window's box holds the newest velocity under the same bound, so
-    // their intersection does too. If it is empty (the bound was broken),
-    // the default window's box is kept alone.
-    IVec3 all = estimate;
-    for (std::size_t m = 1; m < history_.size(); ++m) {
-      if (m != window) all = Intersect(all, window_box(m));
-    }
-    if (!all.IsEmpty()) estimate = all;
-  }
-  if (last_) {
-    const Interval grow = Interval::Around(0.0, a * dt_s_);
-    const IVec3 propagated{last_->x + grow, last_->y + grow, last_->z + grow};
-    const IVec3 both = Intersect(estimate, propagated);
-    if (!both.IsEmpty()) estimate = both;
-  }
-  last_ = estimate;
-  if (ground) return *last_ - IVec3(own_velocity_mps);  // last_ is the obstacle's own velocity
-  return last_;
-}
-
-std::optional<IVec3> VelocityEstimator::UpdateObservedAccel(std::size_t window, std::size_t longest, bool ground,
-                                                            const Eigen::Vector3d& own_velocity_mps) {
-  // The bound per axis: the configured one plus factor x the acceleration the
-  // track shows, the second difference of the midpoints over two windows
-  // ((S_k - 2 S_{k-m} + S_{k-2m}) / (m dt)^2); the configured bound alone
-  // until 2 m + 1 samples exist.
+  // The bound per axis: the configured one, plus (observed_accel_factor > 0)
+  // factor x the acceleration the track shows, the second difference of the
+  // midpoints over two windows ((S_k - 2 S_{k-m} + S_{k-2m}) / (m dt)^2),
+  // once 2 m + 1 samples exist.
   const double a0 = config_.rel_accel_bound_mps2;
   Eigen::Vector3d a(a0, a0, a0);
-  if (history_.size() >= 2 * window + 1) {
+  if (config_.observed_accel_factor > 0.0 && history_.size() >= 2 * window + 1) {
     const std::size_t n = history_.size();
     const double span = static_cast<double>(window) * dt_s_;
     const Eigen::Vector3d seen =
@@ -100,6 +62,9 @@ std::optional<IVec3> VelocityEstimator::UpdateObservedAccel(std::size_t window, 
         (span * span);
     a += config_.observed_accel_factor * seen.cwiseAbs();
   }
+  // Positions advance with a velocity held over each step, so the difference
+  // over m steps is the mean of the m held velocities; the newest one differs
+  // from that mean by at most a dt (m + 1) / 2.
   const auto window_box = [&](std::size_t m) {
     const IVec3& newest = history_.back();
     const IVec3& oldest = history_[history_.size() - 1 - m];
@@ -110,6 +75,9 @@ std::optional<IVec3> VelocityEstimator::UpdateObservedAccel(std::size_t window, 
   };
   IVec3 estimate = window_box(std::min(window, history_.size() - 1));
   if (longest > window) {
+    // Every window's box holds the newest velocity under the same bound, so
+    // their intersection does too. If it is empty (the bound was broken),
+    // the default window's box is kept alone.
     IVec3 all = estimate;
     for (std::size_t m = 1; m <= longest && m < history_.size(); ++m) {
       if (m != window) all = Intersect(all, window_box(m));
@@ -123,7 +91,7 @@ std::optional<IVec3> VelocityEstimator::UpdateObservedAccel(std::size_t window, 
     if (!both.IsEmpty()) estimate = both;
   }
   last_ = estimate;
-  if (ground) return *last_ - IVec3(own_velocity_mps);
+  if (ground) return *last_ - IVec3(own_velocity_mps);  // last_ is the obstacle's own velocity
   return last_;
 }
 

@@ -48,9 +48,6 @@ class VelocityEstimator {
  private:
   EstimatorConfig config_;
   double dt_s_;
-  // The set-membership update with EstimatorConfig::observed_accel_factor > 0.
-  std::optional<IVec3> UpdateObservedAccel(std::size_t window, std::size_t longest, bool ground,
-                                           const Eigen::Vector3d& own_velocity_mps);
   // The newest boxes, oldest first: a ring of the capacity the mode keeps
   // (adding to a full ring drops the oldest).
   class History {
