@@ -55,38 +55,62 @@ AgentNode::AgentNode(AgentOptions options)
   const dds::ContentFilter own_assignment{
       dds::kInstanceFilterClass, dds::kInstanceFilterExpression, {node_.instance_id()}};
   assign_reader_ = std::make_unique<dds::AssignReader>(p, dds::kAssignTopic, w, &own_assignment);
-  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w);
   // No state reader until a peer-to-peer run needs one: with hub delivery
   // every state sample would still be delivered to it (N^2 a step).
   state_writer_ = std::make_unique<dds::StateWriter>(p, dds::kStateTopic, w);
   join_writer_ = std::make_unique<dds::JoinWriter>(p, dds::kJoinTopic, w);
+  // Last: its listener steps and writes with the writers above.
+  tick_reader_ = std::make_unique<dds::TickReader>(p, dds::kTickTopic, w, nullptr, [this] { OnTicks(); });
 }
 
-AgentNode::~AgentNode() = default;
+AgentNode::~AgentNode() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);  // a listener call under way ends first
+    closing_ = true;
+  }
+  tick_reader_.reset();  // before the run state it steps goes
+}
 
 int AgentNode::Run() {
-  node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    node_.PublishJoin(*join_writer_, wire::ROLE_AGENT, options_.requested_slot, true);
+  }
   log().info("joined domain {} as {}", options_.node.domain_id, node_.instance_id());
-  while (!shutdown_) {
+  for (;;) {
     if (node_.stop().requested()) {
       log().info("signal {}: exiting", node_.stop().signal());
       return dds::kExitOk;
     }
-    HandleAssigns();
-    HandleTicks();
-    HandleStates();
-    MaybePublishInitial();
-    MaybeStep();
-    if (shutdown_) break;
-    if (auto rc = CheckWorld()) return *rc;
-    // Wake on a tick, an assignment, a match change, or once the states the
-    // pending tick needs can all be there; at the latest for the deadline checks.
-    if (state_reader_) {
-      const std::uint64_t needed = StatesNeeded();
-      state_reader_->WakeWhenUnread(needed);
-      if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
+    if (want_state_reader_ && !state_reader_) {
+      // Created without mutex_ (creating a reader takes Fast DDS's receive
+      // locks, which a tick listener may hold while it waits for mutex_),
+      // before state 0 is published (MaybePublishInitial waits for every
+      // reader of the run to match our writer, the peers' included);
+      // TRANSIENT_LOCAL hands it the peers' states 0 that came before.
+      state_reader_ = std::make_unique<dds::StateReader>(node_.participant(), dds::kStateTopic, &node_.wakeup());
     }
-    node_.wakeup().WaitFor(std::chrono::milliseconds(run_ ? 100 : 250));
+    bool running = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (listener_error_) std::rethrow_exception(listener_error_);
+      if (shutdown_) break;
+      HandleAssigns();
+      HandleStates();
+      MaybePublishInitial();
+      MaybeStep();
+      if (auto rc = CheckWorld()) return *rc;
+      // Wake on a tick the main thread must act on, an assignment, a match
+      // change, or once the states the pending tick needs can all be there;
+      // at the latest for the deadline checks.
+      if (state_reader_) {
+        const std::uint64_t needed = StatesNeeded();
+        state_reader_->WakeWhenUnread(needed);
+        if (needed != dds::StateReader::kNeverWake && state_reader_->unread() >= needed) continue;
+      }
+      running = run_.has_value();
+    }
+    node_.wakeup().WaitFor(std::chrono::milliseconds(running ? 100 : 250));
   }
   // Let every reader (a monitor behind, repairing a loss) get our last states;
   // a signal (the launcher stopping us) ends the wait.
@@ -144,12 +168,7 @@ void AgentNode::HandleAssigns() {
       return;
     }
     r.hub = a.delivery() != wire::DELIVERY_P2P;
-    if (!r.hub && !state_reader_) {
-      // Created before state 0 is published (MaybePublishInitial waits for
-      // every reader of the run to match our writer, the peers' included);
-      // TRANSIENT_LOCAL hands it the peers' states 0 that came before.
-      state_reader_ = std::make_unique<dds::StateReader>(node_.participant(), dds::kStateTopic, &node_.wakeup());
-    }
+    if (!r.hub) want_state_reader_ = true;  // Run() creates it
     r.assigned_at = Clock::now();
     world_.Pin(dds::PrefixOf(info.publication_handle));
     world_.RunStarted(r.assigned_at);
@@ -162,6 +181,7 @@ void AgentNode::HandleAssigns() {
 
 void AgentNode::MaybePublishInitial() {
   if (!run_ || run_->published_initial) return;
+  if (!run_->hub && !state_reader_) return;  // Run() creates it first
   // State 0 is our "ready": hold it until the state reader of every
   // participant the assignment names (world, monitors, peers with
   // peer-to-peer delivery) has matched our writer, bounded. By identity: a
@@ -177,6 +197,24 @@ void AgentNode::MaybePublishInitial() {
   state_writer_->Write(dds::ToWire(run_->own, run_->run_id, 0, 0.0));
   run_->published_initial = true;
   world_.RestartTimer(Clock::now());
+}
+
+void AgentNode::OnTicks() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (closing_ || listener_error_ || shutdown_) return;
+  bool wake = false;
+  try {
+    const bool had_run = run_.has_value();
+    HandleTicks();
+    MaybeStep();
+    // The main thread acts on the end of a run or the shutdown, and gathers
+    // the peers' states a pending peer-to-peer tick waits for.
+    wake = shutdown_ || had_run != run_.has_value() || (run_ && run_->pending);
+  } catch (...) {  // nothing may escape into Fast DDS
+    listener_error_ = std::current_exception();
+    wake = true;
+  }
+  if (wake) node_.wakeup().Notify();
 }
 
 void AgentNode::HandleTicks() {

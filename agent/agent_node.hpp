@@ -10,12 +10,23 @@
 // gone: no tick for the adaptive deadline (core::LossDeadline over the tick
 // intervals, world_timeout_s while fast), its participant gone, or its tick
 // writer's liveliness lapsed for longer than start_timeout_s.
+//
+// Threads: the tick reader's listener (Fast DDS's receive thread) takes
+// every tick and, when it completes a step (always with hub delivery), runs
+// the step and writes state k+1 there: a step costs the process one
+// wake-up, not two. The main thread does what is not per step: start-up
+// (assignment, state 0), the peer-to-peer states, the world watchdog and the
+// shutdown. `mutex_` guards everything both touch. Lock order: a listener
+// holds its reader's lock, then takes `mutex_`; the main thread never takes
+// from the tick reader, and creates or deletes readers only without `mutex_`.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -78,6 +89,8 @@ class AgentNode {
   };
 
   void HandleAssigns();
+  // The tick reader's listener: takes the ticks and steps (under mutex_).
+  void OnTicks();
   void HandleTicks();
   void HandleStates();
   void MaybePublishInitial();
@@ -91,12 +104,19 @@ class AgentNode {
 
   AgentOptions options_;
   dds::Node node_;
+  // Guards what the tick listener and the main thread share: the run, the
+  // watchdog, the served runs, shutdown_, listener_error_, and the logger's
+  // name. Declared before the readers so that it outlives them.
+  std::mutex mutex_;
+  std::exception_ptr listener_error_;  // thrown in the listener, rethrown by Run()
+  bool closing_ = false;               // the destructor runs: the listener does nothing
   dds::WorldWatchdog world_;
   std::unique_ptr<dds::JoinWriter> join_writer_;
   std::unique_ptr<dds::StateWriter> state_writer_;
   std::unique_ptr<dds::AssignReader> assign_reader_;
   std::unique_ptr<dds::TickReader> tick_reader_;
-  std::unique_ptr<dds::StateReader> state_reader_;
+  std::unique_ptr<dds::StateReader> state_reader_;  // main thread only
+  bool want_state_reader_ = false;                  // a peer-to-peer run came: create it (without mutex_)
   std::optional<RunState> run_;
   std::set<std::uint64_t> served_runs_;
   bool shutdown_ = false;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -144,10 +145,14 @@ template <typename T, typename PubSubType>
 class Reader : public eprosima::fastdds::dds::DataReaderListener {
  public:
   // With a `filter`, the reader reads a content filtered topic on `topic`
-  // (Participant::FilteredTopic): only samples that pass it.
+  // (Participant::FilteredTopic): only samples that pass it. With `on_data`,
+  // new samples call it on Fast DDS's receive thread (with the reader's own
+  // recursive lock held: it may TakeAll, and must never wait for a lock that
+  // a thread holds while it takes from, creates or deletes a reader) instead
+  // of waking the owner; the owner then takes samples only there.
   Reader(Participant& participant, const std::string& topic, Wakeup* wakeup = nullptr,
-         const ContentFilter* filter = nullptr)
-      : participant_(participant), topic_(topic), wakeup_(wakeup) {
+         const ContentFilter* filter = nullptr, std::function<void()> on_data = {})
+      : participant_(participant), topic_(topic), wakeup_(wakeup), on_data_(std::move(on_data)) {
     using namespace eprosima::fastdds::dds;
     Topic* related = participant.GetTopic(topic, TypeSupport(new SafePubSubType<PubSubType>()));
     TopicDescription* t = related;
@@ -220,6 +225,10 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   std::uint64_t unread() const { return reader_->get_unread_count(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
+    if (on_data_) {
+      on_data_();
+      return;
+    }
     const std::uint64_t t = wake_threshold_.load();
     if (wakeup_ && (t <= 1 || (t != kNeverWake && r->get_unread_count() >= t))) wakeup_->Notify();
   }
@@ -246,6 +255,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   Participant& participant_;
   std::string topic_;
   Wakeup* wakeup_;
+  std::function<void()> on_data_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   T scratch_;
   MatchSet matched_;

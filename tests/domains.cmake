@@ -84,6 +84,7 @@ uavsim_domains(LOSS_S3_5 137)
 uavsim_domains(LOSS_S1_5 138)
 uavsim_domains(LOSS_S1_1 139)
 uavsim_domains(LOSS_HISTORY 146 147)          # lossy_history_test.cpp: 5 %, 20 %
+uavsim_domains(READER_HOOK 148)               # reader_hook_test.cpp
 # tests/security/ (two per mode: hash, rogue, wire)
 uavsim_domains(SECURITY 140 145)
 # tests/integration/ scripts

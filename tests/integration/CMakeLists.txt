@@ -27,6 +27,12 @@ target_compile_definitions(lossy_history_test PRIVATE UAVSIM_SOURCE_DIR="${PROJE
 uavsim_domain_definitions(lossy_history_test LOSS_HISTORY)
 gtest_discover_tests(lossy_history_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS integration)
 
+add_executable(reader_hook_test reader_hook_test.cpp)
+target_link_libraries(reader_hook_test PRIVATE uavsim_dds GTest::gtest_main uavsim_warnings)
+target_compile_definitions(reader_hook_test PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+uavsim_domain_definitions(reader_hook_test READER_HOOK)
+gtest_discover_tests(reader_hook_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS integration)
+
 # The rogue participant of rogue_test.cpp.
 add_executable(rogue_publisher rogue_publisher.cpp)
 target_link_libraries(rogue_publisher PRIVATE uavsim_dds uavsim_warnings)
