@@ -99,8 +99,13 @@ int MonitorNode::Run() {
       }
       state_reader_->WakeWhenUnread(batch);
       if (state_reader_->unread() >= batch) continue;
-    } else if (steps_reader_->unread() > 0) {
-      continue;
+    } else {
+      // In a run the world's sample of each step wakes us; the step's tick
+      // (read for the watchdog) comes just before it and need not wake us
+      // as well: a second tick unread does. Between runs every tick does
+      // (the shutdown command).
+      tick_reader_->WakeWhenUnread(current_run_ ? 2 : 1);
+      if (steps_reader_->unread() > 0) continue;
     }
     node_.wakeup().WaitFor(std::chrono::milliseconds(100));
   }
