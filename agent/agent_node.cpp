@@ -335,11 +335,14 @@ void AgentNode::EndRun(const char* why) {
 }
 
 std::optional<int> AgentNode::CheckWorld() {
-  const bool matched = dds::Node::WorldMatched(world_, *tick_reader_, *assign_reader_);
-  if (!run_ && options_.persist &&
-      world_.Check(Clock::now(), matched, tick_reader_->alive_writers()) == dds::WorldWatchdog::Verdict::kGone) {
-    log().info("the world left; staying up for the next one (--persist)");
-    world_.Forget();
+  if (!run_ && options_.persist) {
+    // Between runs (no silence rule then) a persistent agent outlives a
+    // world that left, and serves the next one.
+    const bool matched = dds::Node::WorldMatched(world_, *tick_reader_, *assign_reader_);
+    if (world_.Check(Clock::now(), matched, tick_reader_->alive_writers()) == dds::WorldWatchdog::Verdict::kGone) {
+      log().info("the world left; staying up for the next one (--persist)");
+      world_.Forget();
+    }
     return std::nullopt;
   }
   return node_.CheckWorld(world_, *tick_reader_, *assign_reader_, run_ ? run_->run_id : 0);
