@@ -1,10 +1,22 @@
 // uavsim-agent: one UAV process. See agent_node.hpp.
+#if __has_include(<malloc.h>)
+#include <malloc.h>
+#endif
+
 #include <CLI/CLI.hpp>
 
 #include "agent/agent_node.hpp"
 #include "dds/node.hpp"
 
 int main(int argc, char** argv) {
+#if defined(M_ARENA_MAX)
+  // One malloc arena (glibc). The step runs on Fast DDS's receive thread (the tick
+  // listener, agent_node.hpp), whose allocations would otherwise open a
+  // second arena: 0.5 MB more resident memory per agent at 64 agents, 1.1 MB
+  // at 128 (docs/PERFORMANCE.md section 14). The threads rarely allocate at
+  // the same time.
+  mallopt(M_ARENA_MAX, 1);
+#endif
   uavsim::agent::AgentOptions options;
   CLI::App app{"uavsim-agent: one UAV of a distributed uavsim run"};
   uavsim::dds::AddNodeOptions(app, options.node);
