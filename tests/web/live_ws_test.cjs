@@ -156,7 +156,10 @@ async function main() {
     assert.equal(hash[1], goldenHash, 'the golden state hash with a stalled live client');
     const stats = /live view: (\d+) steps in, (\d+) shown, (\d+) clients, (\d+) frames dropped/.exec(run.log());
     assert.ok(stats, `the monitor reports the live view\n${run.log()}`);
-    assert.ok(Number(stats[4]) > 0, 'frames dropped for the stalled client (it did fall behind)');
+    // (It failed twice under load, each time with nothing to tell why: the
+    // run's whole log goes with the message now.)
+    assert.ok(Number(stats[4]) > 0,
+      `frames dropped for the stalled client (it did fall behind): ${stats[0]}\n${run.log()}`);
     assert.ok(Number(stats[2]) > 0 && Number(stats[2]) <= Number(stats[1]), 'steps shown');
     stalled.kill('SIGTERM');
     console.log(`${stats[0]}`);
