@@ -10,7 +10,6 @@
 #include <thread>
 #include <vector>
 
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 
 #include "dds/conversions.hpp"
@@ -19,6 +18,7 @@
 #include "dds/participant.hpp"
 #include "dds/profiles.hpp"
 #include "dds/topics.hpp"
+#include "tests/integration/transport_participants.hpp"
 
 namespace uavsim::dds {
 namespace {
@@ -26,16 +26,8 @@ namespace {
 constexpr int kSamples = 40;
 
 void LateReaderGetsTheHistory(int percent, int domain) {
-  LoadProfiles(std::string(UAVSIM_SOURCE_DIR) + "/config/dds/uavsim_profiles.xml");
-  // Two participants of one process would otherwise meet through Fast DDS's
-  // intra-process delivery, which bypasses every transport.
-  eprosima::fastrtps::LibrarySettingsAttributes library;
-  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
-  NodeOptions options;
-  options.domain_id = domain;
+  NodeOptions options = OverTheTransport(domain);
   options.loss_percent = percent;
-  options.log_level = "warn";
   auto log = MakeLogger("lossy_history_" + std::to_string(percent), options.log_level);
   Participant writer_side(options, "history_writer", *log);
   StateWriter writer(writer_side, kStateTopic);

@@ -12,7 +12,6 @@
 #include <thread>
 #include <vector>
 
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 
 #include "dds/conversions.hpp"
@@ -21,6 +20,7 @@
 #include "dds/participant.hpp"
 #include "dds/profiles.hpp"
 #include "dds/topics.hpp"
+#include "tests/integration/transport_participants.hpp"
 
 namespace uavsim::dds {
 namespace {
@@ -38,13 +38,7 @@ bool WaitFor(Pred pred, std::chrono::seconds limit) {
 }
 
 TEST(ReaderHook, TakesTicksOnTheReceiveThreadWithoutWakingTheOwner) {
-  LoadProfiles(std::string(UAVSIM_SOURCE_DIR) + "/config/dds/uavsim_profiles.xml");
-  eprosima::fastrtps::LibrarySettingsAttributes library;
-  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
-  NodeOptions options;
-  options.domain_id = UAVSIM_DOMAIN_READER_HOOK;
-  options.log_level = "warn";
+  const NodeOptions options = OverTheTransport(UAVSIM_DOMAIN_READER_HOOK);
   auto log = MakeLogger("reader_hook", options.log_level);
   Participant world_side(options, "hook_world", *log);
   Participant agent_side(options, "hook_agent", *log);
