@@ -17,6 +17,7 @@ namespace {
 using eprosima::fastdds::dds::SampleInfo;
 constexpr std::uint32_t kMaxAgents = 256;     // max_instances of the state topic
 constexpr std::size_t kMaxHeldStates = 4096;  // states of not yet assigned runs
+constexpr std::size_t kMaxHeldOutcomes = 16;  // outcomes of not yet assigned runs
 
 // Deadlines grow with the loss rate (liveliness and repairs take longer).
 MonitorOptions Scaled(MonitorOptions o) {
@@ -148,6 +149,8 @@ int MonitorNode::Run() {
   }
   for (const auto& h : held_) stray_rejects_.Count(dds::Reject::kWrongRun, h.source);
   held_.clear();
+  for (const auto& h : held_outcomes_) stray_rejects_.Count(dds::Reject::kWrongRun, h.source);
+  held_outcomes_.clear();
   log().info("shutdown command: exiting; rejected samples of no assigned run: {} (from {} sources)",
              stray_rejects_.Summary(), stray_rejects_.sources());
   return dds::kExitOk;
@@ -199,6 +202,16 @@ void MonitorNode::HandleAssigns() {
         OnState(h.state, h.source, h.via_world);
       } else {
         held_.push_back(h);
+      }
+    }
+    // And its outcome, if the run ended before its assignment reached us.
+    std::deque<HeldOutcome> outcomes;
+    outcomes.swap(held_outcomes_);
+    for (const auto& h : outcomes) {
+      if (h.outcome.run_id() == a.run_id()) {
+        OnOutcome(r, h.outcome);
+      } else {
+        held_outcomes_.push_back(h);
       }
     }
     log().info("run {:016x}: scenario '{}', seed {}, {} agents -> {}", a.run_id(), r.info.scenario, a.seed(),
@@ -338,24 +351,34 @@ void MonitorNode::HandleOutcomes() {
       log().error("run {:016x}: outcome rejected ({})", o.run_id(), dds::ToString(*bad));
       return;
     }
-    if (!r.scenario) {  // a run this monitor was never assigned (another run on the domain)
-      stray_rejects_.Count(dds::Reject::kWrongRun, dds::PrefixOf(info.publication_handle));
+    if (!r.scenario) {
+      // Not assigned (yet): held until its assignment comes, or rejected as
+      // wrong-run (another run on the domain) when it overflows or at exit.
       runs_.erase(o.run_id());
+      if (held_outcomes_.size() >= kMaxHeldOutcomes) {
+        stray_rejects_.Count(dds::Reject::kWrongRun, held_outcomes_.front().source);
+        held_outcomes_.pop_front();
+      }
+      held_outcomes_.push_back({o, dds::PrefixOf(info.publication_handle)});
       return;
     }
-    // Events are reliable and come from the same writer participant, but on
-    // another topic: take what is there before the outcome closes the run.
-    HandleEvents();
-    if (r.summary) return;  // a duplicate
-    RunSummary summary;
-    summary.outcome = dds::FromWire(o);
-    summary.wall_time_s = o.wall_time_s();
-    summary.agents_lost = o.agents_lost();
-    r.summary = summary;
-    r.summary_at = Clock::now();
-    recorder_->SetOutcome(o.run_id(), summary);
-    // Closed by ServiceRuns once the run's steps are recorded (or overdue).
+    OnOutcome(r, o);
   });
+}
+
+void MonitorNode::OnOutcome(RunData& r, const wire::Outcome& o) {
+  // Events are reliable and come from the same writer participant, but on
+  // another topic: take what is there before the outcome closes the run.
+  HandleEvents();
+  if (r.summary) return;  // a duplicate
+  RunSummary summary;
+  summary.outcome = dds::FromWire(o);
+  summary.wall_time_s = o.wall_time_s();
+  summary.agents_lost = o.agents_lost();
+  r.summary = summary;
+  r.summary_at = Clock::now();
+  recorder_->SetOutcome(o.run_id(), summary);
+  // Closed by ServiceRuns once the run's steps are recorded (or overdue).
 }
 
 }  // namespace uavsim::monitor

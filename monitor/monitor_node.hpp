@@ -83,6 +83,8 @@ class MonitorNode {
   void Reject(RunData& r, dds::Reject why, const std::string& source, const std::string& what);
   void HandleEvents();
   void HandleOutcomes();
+  // The outcome `o` of the assigned run `r`: its summary (once).
+  void OnOutcome(RunData& r, const wire::Outcome& o);
   // Closes the record of a run whose outcome came, once its steps are
   // recorded or overdue (or at once with `give_up`); true when closed.
   bool FinishRun(RunData& r, bool give_up = false);
@@ -118,6 +120,14 @@ class MonitorNode {
     bool via_world = false;
   };
   std::deque<HeldState> held_;
+  // Outcomes of runs without an assignment (yet), bounded likewise: a run
+  // shorter than a repair (0.06 s) can end before a lost assignment to this
+  // monitor is resent at the next heartbeat.
+  struct HeldOutcome {
+    wire::Outcome outcome;
+    std::string source;
+  };
+  std::deque<HeldOutcome> held_outcomes_;
   std::set<std::uint64_t> recorded_runs_;  // runs whose summary is written: late samples dropped
   dds::RejectCounter stray_rejects_;
   std::optional<std::uint64_t> current_run_;
