@@ -171,6 +171,13 @@ struct AvoidanceConfig {
   double heading_step_rad = 0.0872664625997164788;   // candidate grid (5 deg)
   double elevation_step_rad = 0.174532925199432958;  // candidate grid (10 deg)
   double max_elevation_rad = 0.523598775598298873;   // |candidate path angle| (30 deg)
+  // Headings between the grid's: after the grid's choice, the headings half a
+  // step to either side of it, then a quarter step to either side of the
+  // better, and so on, this many times (0: the grid alone). 0 in every
+  // preset: 2 halves ring_16's and ring_32's collided runs on fresh seeds
+  // but not the total over the issue's seed sets (docs/results_notes.md,
+  // issue 12's tenth round).
+  int heading_refinements = 0;
   TurnModel turn_model = TurnModel::kAccelLimited;
   // Candidate cost (core/free_heading.hpp): change from the way-point
   // direction + turn_cost_weight * change from the flight direction; path

@@ -621,29 +621,57 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     bool complete = false;
     double yaw_rad = 0.0, path_angle_rad = 0.0, cost = 0.0, lag_s = 0.0;
     double margin_bound_m = std::numeric_limits<double>::infinity();
-    bool breaks_rule = false;  // breaks the passing convention
+    bool breaks_rule = false;         // breaks the passing convention
+    double heading_offset_rad = 0.0;  // from the preferred yaw (the grid's or a refinement's)
     Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   };
   std::vector<Evaluated> cand;  // in grid order
   cand.reserve(64);
-  const auto evaluate = [&](std::size_t g, double pref_cost) {
-    const CandidateOffset& c = grid[g];
+  // A candidate of offset c; `g` its grid index, or grid.size() for a
+  // refinement (between the grid's headings: its trigonometry computed here).
+  const auto evaluate_offset = [&](const CandidateOffset& c, std::size_t g, double pref_cost) {
     Evaluated e;
     e.grid_index = g;
+    e.heading_offset_rad = c.heading_rad;
     e.path_angle_rad = preferred_path_angle_rad + c.elevation_rad;
     e.yaw_rad = Wrap(preferred_yaw_rad + c.heading_rad);
     const double dy = std::fabs(Wrap(e.yaw_rad - own_yaw)), de = std::fabs(e.path_angle_rad - own_el);
     e.cost = pref_cost + wt * (dy + wv * de);
     e.lag_s = lag_for(dy, de);
-    const Trig& ty = trig(yaw_trig, c.heading_slot, e.yaw_rad);
-    const Trig& te = trig(el_trig, c.elevation_slot, e.path_angle_rad);
-    e.velocity_mps = speed_mps * Eigen::Vector3d(te.cos * ty.cos, te.cos * ty.sin, te.sin);
+    if (g < grid.size()) {
+      const Trig& ty = trig(yaw_trig, c.heading_slot, e.yaw_rad);
+      const Trig& te = trig(el_trig, c.elevation_slot, e.path_angle_rad);
+      e.velocity_mps = speed_mps * Eigen::Vector3d(te.cos * ty.cos, te.cos * ty.sin, te.sin);
+    } else {
+      e.velocity_mps = speed_mps * FlightDirection(e.path_angle_rad, e.yaw_rad);
+    }
     e.breaks_rule = !ruled.empty() && breaks_rule(e.velocity_mps);
     if (e.breaks_rule) e.cost += config.passing_rule_cost_rad;
     return e;
   };
+  const auto evaluate = [&](std::size_t g, double pref_cost) { return evaluate_offset(grid[g], g, pref_cost); };
   const auto pref_cost_of = [&](const CandidateOffset& c) {
     return std::fabs(c.heading_rad) + wv * std::fabs(c.elevation_rad);
+  };
+  // Refinement (AvoidanceConfig::heading_refinements): the offsets half a
+  // grid step to either side of `centre`'s heading, then a quarter step
+  // around the better, and so on; `consider` takes each refined candidate
+  // and returns the best so far (possibly it).
+  const double refine_step = config.heading_step_rad > 0.0 ? config.heading_step_rad : kPi;
+  const auto refine = [&](const Evaluated& centre, const auto& consider) {
+    double h = centre.heading_offset_rad;
+    const double el_off = centre.path_angle_rad - preferred_path_angle_rad;
+    double step = refine_step;
+    for (int level = 0; level < config.heading_refinements; ++level) {
+      step *= 0.5;
+      double next = h;
+      for (const double sign : {-1.0, 1.0}) {
+        const CandidateOffset c{h + sign * step, el_off};
+        if (std::fabs(c.heading_rad) > kPi) continue;
+        next = consider(evaluate_offset(c, grid.size(), pref_cost_of(c))).heading_offset_rad;
+      }
+      h = next;
+    }
   };
 
   // 1. The cheapest free candidate. The grid is in ascending preference cost
@@ -687,6 +715,26 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
       best_cost = e.cost;
       best = cand.size() - 1;
     }
+  }
+  if (best != kNone && config.heading_refinements > 0) {
+    // A refined candidate wins if it is free and cheaper.
+    const Evaluated centre = cand[best];
+    refine(centre, [&](Evaluated e) -> const Evaluated& {
+      if (e.cost >= best_cost) return cand[best];
+      double m = kInf;
+      bool inexact = false;
+      for (std::size_t j = 0; j < n; ++j) {
+        m = std::min(m, lag_margin(probe[j], e.velocity_mps, e.lag_s, blocks, partial, 0.0, j == 0));
+        inexact = inexact || used_bound;
+        if (m <= 0.0) return cand[best];
+      }
+      e.margin_bound_m = m;
+      e.complete = !inexact;
+      best_cost = e.cost;
+      cand.push_back(e);
+      best = cand.size() - 1;
+      return cand[best];
+    });
   }
   if (best != kNone) {
     if (!cand[best].complete) {
@@ -830,6 +878,30 @@ FreeHeadingResult ChooseFreeHeading(const std::vector<ConeObstacle>& obstacles,
     }
   }
   if (winner == nullptr) winner = seed;  // only if a margin is NaN: every comparison fails
+  if (config.heading_refinements > 0) {
+    // A refined candidate wins if its score is higher by more than kTie, or
+    // within kTie and it is cheaper.
+    Evaluated refined = *winner;
+    double refined_score = score_of(refined);
+    refine(refined, [&](Evaluated e) -> const Evaluated& {
+      // It must reach the best score less kTie if cheaper, else exceed it
+      // by kTie: settled until it cannot (then it loses, whatever its rest).
+      const double need = e.cost < refined.cost ? refined_score - kTie : refined_score + kTie;
+      const double pen = e.breaks_rule ? rule_penalty_m : 0.0;
+      settle(e, [need, pen](double v) { return v - pen < need; });
+      if (!e.complete) return refined;
+      const double sc = score_of(e);
+      if (sc > refined_score + kTie || (sc >= refined_score - kTie && e.cost < refined.cost)) {
+        refined = e;
+        refined_score = sc;
+      }
+      return refined;
+    });
+    r.yaw_rad = refined.yaw_rad;
+    r.path_angle_rad = refined.path_angle_rad;
+    r.worst_margin_m = refined.margin_bound_m;
+    return r;
+  }
   r.yaw_rad = winner->yaw_rad;
   r.path_angle_rad = winner->path_angle_rad;
   r.worst_margin_m = winner->margin_bound_m;

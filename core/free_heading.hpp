@@ -35,7 +35,9 @@
 // way-point direction (PassingRule: the pair's relative motion circling
 // counter-clockwise, which both agents compute alike), and, when every
 // candidate is blocked, margins without the velocity box's growth
-// (BlockedChoice::kMidpointClearance).
+// (BlockedChoice::kMidpointClearance), and headings between the grid's
+// around its choice (AvoidanceConfig::heading_refinements: a cheaper free
+// one, or when every candidate is blocked a higher margin, wins).
 // Units: m, s, rad; ENU, agent-centred positions; yaw counter-clockwise.
 #pragma once
 

@@ -72,6 +72,7 @@ const std::vector<Key<core::AvoidanceConfig>>& AvoidanceKeys() {
       Choice("responsibility", &S::responsibility, {core::Responsibility::kFull, core::Responsibility::kReciprocal}),
       Real("cone_horizon_s", &S::cone_horizon_s, Range::kPositive),
       Real("heading_step_rad", &S::heading_step_rad, Range::kPositive),
+      Integer("heading_refinements", &S::heading_refinements, 0, 8),
       Real("elevation_step_rad", &S::elevation_step_rad, Range::kPositive),
       Real("max_elevation_rad", &S::max_elevation_rad, Range::kNonNegative),
       Choice("turn_model", &S::turn_model, {core::TurnModel::kInstant, core::TurnModel::kAccelLimited}),

@@ -35,6 +35,7 @@ TEST(Presets, FourthRoundOptionsAreOffInEveryPreset) {
     EXPECT_EQ(p.estimator.max_window_samples, 0) << n;
     EXPECT_EQ(p.estimator.frame, EstimatorFrame::kRelative) << n;
     EXPECT_EQ(p.avoidance.cone_growth_limit_s, 0.0) << n;
+    EXPECT_EQ(p.avoidance.heading_refinements, 0) << n;  // the tenth round's, likewise
   }
 }
 

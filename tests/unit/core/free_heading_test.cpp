@@ -191,6 +191,58 @@ TEST(ChooseFreeHeading, FullyBlockedSetTakesTheLargestMargin) {
   EXPECT_NEAR(m, r.worst_margin_m, 1e-9);
 }
 
+TEST(ChooseFreeHeading, HeadingRefinementsFindTheFinerGridsFreeHeading) {
+  // Level candidates only, one head-on threat ahead: the free headings are
+  // those outside one cone, so the cheapest free heading of a grid k times
+  // finer is the coarse choice refined k times (halving the step each time).
+  AvoidanceConfig c = FullResponsibility();
+  c.elevation_step_rad = 0.0;
+  const std::vector<ConeObstacle> obs = {Obstacle({150, 0.3, 0}, {-18, 0, 0})};
+  const auto coarse = ChooseFreeHeading(obs, MakeCandidateGrid(c), kEast, 18, 0.0, 0.0, c);
+  ASSERT_FALSE(coarse.preferred_free);
+  ASSERT_FALSE(coarse.blocked);
+  for (int k = 1; k <= 3; ++k) {
+    AvoidanceConfig refined = c;
+    refined.heading_refinements = k;
+    AvoidanceConfig fine = c;
+    fine.heading_step_rad = c.heading_step_rad / (1 << k);
+    const auto r = ChooseFreeHeading(obs, MakeCandidateGrid(refined), kEast, 18, 0.0, 0.0, refined);
+    const auto f = ChooseFreeHeading(obs, MakeCandidateGrid(fine), kEast, 18, 0.0, 0.0, fine);
+    EXPECT_FALSE(r.blocked) << k;
+    EXPECT_NEAR(r.yaw_rad, f.yaw_rad, 1e-12) << k;
+    EXPECT_LT(std::fabs(r.yaw_rad), std::fabs(coarse.yaw_rad)) << k;
+    EXPECT_TRUE(Free(obs, 18.0 * FlightDirection(r.path_angle_rad, r.yaw_rad), c.cone_horizon_s)) << k;
+  }
+}
+
+TEST(ChooseFreeHeading, HeadingRefinementsNeverLowerTheBlockedMargin) {
+  // Every candidate blocked: the refined choice's margin is at least the
+  // grid's, it is the margin of the direction chosen, and that direction is
+  // the grid's choice moved by a sum of halved steps.
+  AvoidanceConfig c = FullResponsibility();
+  const std::vector<ConeObstacle> obs = ClosingShell(true);
+  const auto grid_choice = ChooseFreeHeading(obs, MakeCandidateGrid(c), kEast, 18, 0.0, 0.0, c);
+  ASSERT_TRUE(grid_choice.blocked);
+  bool moved = false;
+  for (int k = 1; k <= 3; ++k) {
+    AvoidanceConfig refined = c;
+    refined.heading_refinements = k;
+    const auto r = ChooseFreeHeading(obs, MakeCandidateGrid(refined), kEast, 18, 0.0, 0.0, refined);
+    ASSERT_TRUE(r.blocked) << k;
+    EXPECT_GE(r.worst_margin_m, grid_choice.worst_margin_m - 1e-9) << k;
+    EXPECT_EQ(r.path_angle_rad, grid_choice.path_angle_rad) << k;
+    const double steps = (r.yaw_rad - grid_choice.yaw_rad) / (c.heading_step_rad / (1 << k));
+    EXPECT_NEAR(steps, std::round(steps), 1e-6) << k;
+    EXPECT_LT(std::fabs(r.yaw_rad - grid_choice.yaw_rad), c.heading_step_rad) << k;
+    moved = moved || r.yaw_rad != grid_choice.yaw_rad;
+    const Eigen::Vector3d chosen = 18.0 * FlightDirection(r.path_angle_rad, r.yaw_rad);
+    double m = kInf;
+    for (const ConeObstacle& o : obs) m = std::min(m, ConflictMargin(o, kEast, chosen, c.cone_horizon_s));
+    EXPECT_NEAR(m, r.worst_margin_m, 1e-9) << k;
+  }
+  EXPECT_TRUE(moved) << "no refinement moved the choice: the geometry does not exercise it";
+}
+
 TEST(ConflictMargin, IsTheMinimumOverTheHorizonOfDistanceMinusGrownRadius) {
   // Brute force over t on a fine grid, for a few geometries with and
   // without interval radii: the closed form is the minimum (never above

@@ -54,7 +54,7 @@ constexpr std::size_t MemberCount() {
 // in loader/scenario_schema.cpp.
 static_assert(MemberCount<core::SensorConfig>() == 6, "compare the new SensorConfig member below");
 static_assert(MemberCount<core::EstimatorConfig>() == 6, "compare the new EstimatorConfig member below");
-static_assert(MemberCount<core::AvoidanceConfig>() == 28, "compare the new AvoidanceConfig member below");
+static_assert(MemberCount<core::AvoidanceConfig>() == 29, "compare the new AvoidanceConfig member below");
 static_assert(MemberCount<core::ControlConfig>() == 11, "compare the new ControlConfig member below");
 static_assert(MemberCount<core::PerturbationConfig>() == 2, "compare the new PerturbationConfig member below");
 static_assert(MemberCount<core::ProcessNoiseConfig>() == 2, "compare the new ProcessNoiseConfig member below");
@@ -89,6 +89,7 @@ void ExpectAlgorithmEq(const AlgorithmConfig& a, const AlgorithmConfig& b) {
   EXPECT_EQ(a.avoidance.responsibility, b.avoidance.responsibility);
   EXPECT_EQ(a.avoidance.cone_horizon_s, b.avoidance.cone_horizon_s);
   EXPECT_EQ(a.avoidance.heading_step_rad, b.avoidance.heading_step_rad);
+  EXPECT_EQ(a.avoidance.heading_refinements, b.avoidance.heading_refinements);
   EXPECT_EQ(a.avoidance.elevation_step_rad, b.avoidance.elevation_step_rad);
   EXPECT_EQ(a.avoidance.max_elevation_rad, b.avoidance.max_elevation_rad);
   EXPECT_EQ(a.avoidance.turn_model, b.avoidance.turn_model);
@@ -238,6 +239,7 @@ Scenario Awkward() {
   a.avoidance.head_on_fraction = 0.0;
   a.avoidance.tau_horizon_s = 1e-3;
   a.avoidance.cone_growth_limit_s = 2.5;
+  a.avoidance.heading_refinements = 3;
   a.avoidance.cone_uncertainty = core::ConeUncertainty::kSphere;
   a.avoidance.miss_form = core::MissForm::kCrossProduct;
   a.avoidance.negative_tau = core::NegativeTau::kClip;
@@ -353,6 +355,7 @@ TEST(ScenarioLoader, EmittedYamlNamesEveryKey) {
                           "frame:",
                           "observed_accel_factor:",
                           "cone_growth_limit_s:",
+                          "heading_refinements:",
                           "cone_uncertainty:",
                           "trigger:",
                           "safety_factor:",
